@@ -1,0 +1,25 @@
+# GoogleTest suites, one subfolder per part of the project; run with ctest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# s2d_add_test(NAME src... LIBS lib...): one test executable, its cases discovered for ctest.
+function(s2d_add_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;ENV" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE S2D_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                             S2D_ASSETS_DIR="${S2D_ASSETS_DIR}"
+                                             S2D_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 120)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
+    PROPERTIES TIMEOUT ${T_TIMEOUT} ENVIRONMENT "S2D_ASSETS=${S2D_ASSETS_DIR};${T_ENV}")
+endfunction()
+
+file(GLOB _suites LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(s IN LISTS _suites)
+  if(IS_DIRECTORY ${s} AND EXISTS ${s}/CMakeLists.txt)
+    add_subdirectory(${s})
+  endif()
+endforeach()
