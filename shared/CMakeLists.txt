@@ -3,6 +3,7 @@ add_library(s2d_shared STATIC
   core/json_reader.cpp
   math/geometry.cpp
   course/course.cpp
+  trace/trace.cpp
 )
 target_include_directories(s2d_shared PUBLIC ${S2D_ROOT})
 target_compile_definitions(s2d_shared PRIVATE S2D_ASSETS_DIR="${S2D_ASSETS_DIR}")

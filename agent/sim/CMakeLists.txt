@@ -1,0 +1,13 @@
+# agent/sim: the simulated Go2 on the course. The camera renderer has its own subfolder.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/camera/CMakeLists.txt)
+  add_subdirectory(camera)
+endif()
+file(GLOB S2D_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(S2D_SIM_SOURCES)
+  add_library(s2d_sim STATIC ${S2D_SIM_SOURCES})
+  target_include_directories(s2d_sim PUBLIC ${S2D_ROOT})
+  target_link_libraries(s2d_sim PUBLIC s2d_shared PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+  if(TARGET s2d_sim_camera)
+    target_link_libraries(s2d_sim PUBLIC s2d_sim_camera)
+  endif()
+endif()
