@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages s2d builds and tests with; installs only what is missing (idempotent).
 set -euo pipefail
 pkgs=(
-  build-essential cmake pkg-config git
+  build-essential cmake ninja-build pkg-config git
   cyclonedds-dev cyclonedds-tools
   libopencv-dev libeigen3-dev
   libimgui-dev libglfw3-dev

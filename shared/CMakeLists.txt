@@ -4,6 +4,7 @@ add_library(s2d_shared STATIC
   math/geometry.cpp
   course/course.cpp
   trace/trace.cpp
+  robot/robot_io.cpp
 )
 target_include_directories(s2d_shared PUBLIC ${S2D_ROOT})
 target_compile_definitions(s2d_shared PRIVATE S2D_ASSETS_DIR="${S2D_ASSETS_DIR}")

@@ -1,0 +1,159 @@
+#include "agent/loop/lockstep.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
+
+#include "agent/nav/coordinator.hpp"
+#include "agent/sim/camera/render_camera.hpp"
+
+namespace s2d::loop {
+namespace {
+
+BodyPose body_pose(const sim::SimState& s) {
+  return {s.pose.position_m.x, s.pose.position_m.y, s.z_m, s.roll_rad, s.pitch_rad, s.pose.yaw_rad};
+}
+
+// Advances the simulator to time t on its own step, collecting its events.
+void advance(const SimWorld& w, sim::SimState& s, double t, std::vector<TrialEvent>& events) {
+  while (s.t_s < t - 1e-12) {
+    const double dt = std::min(sim::kStep_s, t - s.t_s);
+    sim::step(w.sim, s, dt);
+    if (!s.events.empty()) {
+      events.insert(events.end(), s.events.begin(), s.events.end());
+      s.events.clear();
+    }
+  }
+}
+
+}  // namespace
+
+TrialRecord run_lockstep_trial(const SimWorld& w, const nav::NavParams& params, const LockstepOptions& o,
+                               const std::string& kind) {
+  TrialRecord rec;
+  rec.kind = kind;
+  rec.seed = o.seed;
+  sim::SimState s = sim::init_state(w.sim, o.seed);
+  sim::Rng loop_rng(o.seed, "loop");
+
+  nav::NavParams p = params;
+  if (w.sim.course.platform) p.stair.summit_turn_deg = nav::summit_turn_deg(*w.sim.course.platform);
+  nav::CoordinatorState cs;
+
+  const bool camera = o.camera && w.floor != nullptr;
+  const auto roi = line_roi_rows(w.camera.height_px, p.line_pipeline);
+  std::vector<int> sampled_rows;
+  line_sample_rows(w.camera.height_px, p.line_pipeline, sampled_rows);
+  cv::Mat image;
+  LineWorkspace workspace;
+  LineMeasurement latest_line;
+  bool line_fresh = false;
+  double next_frame_t = 0.0;
+  std::int64_t frame_index = 0;
+
+  const double period = 1.0 / p.loop.rate_hz;
+  double t = 0.0, prev_t = 0.0;
+  double exit_t = -1.0;
+  double max_recovery = 0.0;
+  bool first = true;
+  while (true) {
+    // The camera frames due before this iteration: render, run the pipeline, keep the latest.
+    while (camera && next_frame_t <= t + 1e-12) {
+      advance(w, s, next_frame_t, rec.events);
+      const std::uint64_t frame_seed = (o.seed << 20) ^ static_cast<std::uint64_t>(frame_index);
+      // Only the rows the pipeline reads, unless the ROI is kept as an image.
+      if (o.keep_roi_jpeg) render_camera(w.camera, *w.floor, body_pose(s), frame_seed, image, roi.first, roi.second);
+      else render_camera_rows(w.camera, *w.floor, body_pose(s), frame_seed, image, sampled_rows);
+      latest_line = detect_line(image, p.line_pipeline, workspace);
+      line_fresh = true;
+      if (o.keep_roi_jpeg) {
+        RoiFrame f;
+        f.t_s = next_frame_t;
+        const cv::Mat crop = image.rowRange(roi.first, roi.second);
+        f.width_px = crop.cols;
+        f.height_px = crop.rows;
+        f.encoding = "jpeg";
+        cv::imencode(".jpg", crop, f.bytes, {cv::IMWRITE_JPEG_QUALITY, o.roi_jpeg_quality});
+        rec.roi_frames.push_back(std::move(f));
+      }
+      ++frame_index;
+      next_frame_t = frame_index / w.camera.rate_hz;
+    }
+    advance(w, s, t, rec.events);
+
+    const RobotSensors& sensors = s.sensors;
+    nav::NavInputs in{t, &sensors, line_fresh ? &latest_line : nullptr, false};
+    line_fresh = false;
+    const nav::CoordinatorOutput out = nav::coordinator_step(p, w.sim.course.route, cs, in);
+    rec.events.insert(rec.events.end(), out.events.begin(), out.events.end());
+    sim::send_command(w.sim, s, out.command);
+    max_recovery = std::max(max_recovery, cs.line.max_recovery_latency_s);
+
+    TelemetrySample ts;
+    ts.t_s = t;
+    ts.upper_state = cs.upper;
+    ts.sub_state = out.sub_state;
+    ts.imu_roll_deg = static_cast<float>(sensors.imu_rpy_rad[0] * 57.29577951308232);
+    ts.imu_pitch_deg = static_cast<float>(sensors.imu_rpy_rad[1] * 57.29577951308232);
+    ts.imu_yaw_deg = static_cast<float>(sensors.imu_rpy_rad[2] * 57.29577951308232);
+    ts.gyro_x_rps = sensors.gyro_rps[0];
+    ts.gyro_y_rps = sensors.gyro_rps[1];
+    ts.gyro_z_rps = sensors.gyro_rps[2];
+    ts.foot_force = sensors.foot_force;
+    ts.range_front_m = sensors.range_front_m;
+    ts.range_left_m = sensors.range_left_m;
+    ts.range_right_m = sensors.range_right_m;
+    ts.odom_x_m = sensors.odom_position_m[0];
+    ts.odom_y_m = sensors.odom_position_m[1];
+    ts.cmd_vx_mps = static_cast<float>(out.command.vx_mps);
+    ts.cmd_vy_mps = static_cast<float>(out.command.vy_mps);
+    ts.cmd_vyaw_rps = static_cast<float>(out.command.vyaw_rps);
+    ts.loop_period_s = first ? 0.0f : static_cast<float>(t - prev_t);
+    ts.line_offset_m = out.line_offset;
+    ts.line_slope = out.line_slope;
+    ts.line_valid = out.line_valid ? 1 : 0;
+    ts.stair_min_pitch_deg = static_cast<float>(cs.stair.min_pitch_deg);
+    ts.stair_margin_deg = static_cast<float>(cs.stair.margin_deg);
+    ts.stair_peak_events = static_cast<std::uint8_t>(std::min(cs.stair.peak_events, 255));
+    rec.telemetry.push_back(ts);
+    rec.truth.push_back(sim::truth(w.sim, s));
+    first = false;
+
+    if (cs.upper == UpperState::EXIT && exit_t < 0) exit_t = t;
+    if (s.fallen && exit_t < 0) {
+      exit_t = t;
+      rec.events.push_back({t, "aborted", "the robot fell: trial stopped"});
+    }
+    if (exit_t >= 0 && t - exit_t >= o.post_roll_s) break;
+    if (t >= o.max_duration_s && exit_t < 0) {
+      rec.events.push_back({t, "aborted", "maximum trial duration reached"});
+      exit_t = t;
+      rec.failure_mode = "timeout";
+      break;
+    }
+    prev_t = t;
+    const double jitter = p.loop.jitter_fraction > 0 ? loop_rng.uniform(-1.0, 1.0) * p.loop.jitter_fraction : 0.0;
+    t += period * (1.0 + jitter);
+  }
+  std::stable_sort(rec.events.begin(), rec.events.end(),
+                   [](const TrialEvent& a, const TrialEvent& b) { return a.t_s < b.t_s; });
+  rec.finished = cs.finished && !s.fallen;
+  rec.failed = cs.failed || s.fallen || rec.failure_mode == "timeout";
+  if (s.fallen) rec.failure_mode = "fall";
+  else if (cs.failed) rec.failure_mode = cs.failure_mode;
+  rec.duration_s = exit_t >= 0 ? exit_t : t;
+  rec.transitions = cs.transitions;
+  rec.corridor_enter_t_s = cs.corridor_enter_t_s;
+  rec.corridor_exit_t_s = cs.corridor_exit_t_s;
+  rec.corridor_min_lateral_m = cs.corridor_min_lateral_m < 1e8 ? cs.corridor_min_lateral_m : -1.0;
+  rec.corridor_turn_deg = cs.corridor.turn_sign * (p.corridor.maneuver == nav::CorridorManeuver::split
+                                                        ? p.corridor.first_yaw_deg + p.corridor.second_yaw_deg
+                                                        : p.corridor.inplace_yaw_deg);
+  rec.lost_line_events = static_cast<int>(std::count_if(rec.events.begin(), rec.events.end(),
+                                                        [](const TrialEvent& e) { return e.kind == "lost_line"; }));
+  rec.max_recovery_s = max_recovery;
+  rec.camera_frames = frame_index;
+  return rec;
+}
+
+}  // namespace s2d::loop

@@ -1,0 +1,27 @@
+// The loop driver in lockstep with the simulator: the coordinator is ticked at the imposed loop
+// rate (each iteration held to its period, optionally jittered), the camera pipeline runs at the
+// camera's frame times and hands its latest result to the next iteration, and the simulator steps
+// in between on its own 2 ms clock. Everything is a function of the world, the parameters and the
+// seed: the same inputs give the same record, bit for bit.
+#pragma once
+#include <cstdint>
+
+#include "agent/loop/sim_world.hpp"
+#include "agent/loop/trial_record.hpp"
+#include "agent/nav/nav_params.hpp"
+
+namespace s2d::loop {
+
+struct LockstepOptions {
+  std::uint64_t seed = 1;
+  double max_duration_s = 120.0;  // the trial is stopped (failure "timeout") after this
+  double post_roll_s = 1.0;       // keep simulating after EXIT to record the consequences
+  bool camera = true;             // run the camera pipeline (needed whenever the route follows a line)
+  bool keep_roi_jpeg = false;     // keep JPEG-compressed ROI frames in the record
+  int roi_jpeg_quality = 70;
+};
+
+TrialRecord run_lockstep_trial(const SimWorld& world, const nav::NavParams& params, const LockstepOptions& options,
+                               const std::string& kind);
+
+}  // namespace s2d::loop

@@ -1,0 +1,194 @@
+#include "agent/nav/stair_traversal.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "agent/nav/stair_arrival.hpp"
+
+namespace s2d::nav {
+
+const char* to_string(StairPhase p) {
+  switch (p) {
+    case StairPhase::UP: return "UP";
+    case StairPhase::SUMMIT_STOP: return "SUMMIT_STOP";
+    case StairPhase::SUMMIT_BACK: return "SUMMIT_BACK";
+    case StairPhase::SUMMIT_STOP2: return "SUMMIT_STOP2";
+    case StairPhase::SUMMIT_SHIFT: return "SUMMIT_SHIFT";
+    case StairPhase::SUMMIT_TURN: return "SUMMIT_TURN";
+    case StairPhase::DOWN: return "DOWN";
+    case StairPhase::EXIT: return "EXIT";
+  }
+  return "?";
+}
+
+const char* to_string(ArrivalReason r) {
+  switch (r) {
+    case ArrivalReason::none: return "none";
+    case ArrivalReason::relative: return "relative";
+    case ArrivalReason::absolute: return "absolute";
+    case ArrivalReason::watchdog: return "watchdog";
+  }
+  return "?";
+}
+
+namespace {
+
+SportCommand move(double vx, double vyaw = 0.0) { return {SportCommandKind::move, vx, 0.0, vyaw}; }
+SportCommand stop() { return {SportCommandKind::stop_move, 0.0, 0.0, 0.0}; }
+
+void enter(StairState& s, StairPhase next, const StairInputs& in, double t, StairOutput& out, const std::string& why) {
+  out.events.push_back({t, "sub_transition", fmt::format("{} -> {}: {}", to_string(s.phase), to_string(next), why)});
+  s.phase = next;
+  s.phase_start_t_s = t;
+  s.phase_odom_x_m = in.odom_x_m;
+  s.phase_odom_y_m = in.odom_y_m;
+  s.phase_yaw_rad = in.yaw_rad;
+}
+
+double travelled(const StairState& s, const StairInputs& in) {
+  return std::hypot(in.odom_x_m - s.phase_odom_x_m, in.odom_y_m - s.phase_odom_y_m);
+}
+
+// Stuck guard: planar displacement during the last stuck_window_s of climbing time.
+void stuck_update(const StairParams& p, StairState& s, const StairInputs& in, double dt, double t, StairOutput& out) {
+  s.climbing_time_s += dt;
+  s.climb_track.push_back({s.climbing_time_s, in.odom_x_m, in.odom_y_m});
+  while (s.climb_track.size() > 2 && s.climb_track[1][0] <= s.climbing_time_s - p.stuck_window_s)
+    s.climb_track.erase(s.climb_track.begin());
+  const auto& first = s.climb_track.front();
+  if (s.climbing_time_s - first[0] < p.stuck_window_s - 1e-9) return;
+  const double moved = std::hypot(in.odom_x_m - first[1], in.odom_y_m - first[2]);
+  const bool stuck = moved < p.stuck_displacement_m;
+  if (stuck && !s.stuck) {
+    ++s.stuck_events;
+    out.events.push_back({t, "info", fmt::format("stair stuck guard: {:.3f} m in {:.1f} s of climbing, climb velocity "
+                                                 "raised to {:.2f} m/s", moved, p.stuck_window_s, p.stuck_speed_mps)});
+  }
+  s.stuck = stuck;
+}
+
+void up_step(const StairParams& p, StairState& s, const StairInputs& in, double t, double dt, StairOutput& out) {
+  bool settled = true;
+  double v = s.stuck ? p.stuck_speed_mps : p.climb_speed_mps;
+  if (p.cadence == Cadence::settle) {
+    const double since = t - s.cadence_start_t_s;
+    if (s.in_burst && since >= p.burst_s) {
+      s.in_burst = false;
+      s.cadence_start_t_s = t;
+    } else if (!s.in_burst && since >= p.stop_s) {
+      s.in_burst = true;
+      s.cadence_start_t_s = t;
+    }
+    settled = !s.in_burst && t - s.cadence_start_t_s >= p.settle_delay_s;
+    if (!s.in_burst) v = 0.0;
+  }
+  if (v > 0.0) stuck_update(p, s, in, dt, t, out);
+  out.command = v > 0.0 ? move(v) : stop();
+
+  ArrivalReason fired = arrival_update(p, s, in.pitch_deg, in.foot_force, t, settled);
+  if (fired == ArrivalReason::none && t - s.up_start_t_s >= p.watchdog_s) {
+    fired = ArrivalReason::watchdog;
+    out.events.push_back({t, "watchdog", fmt::format("no arrival after {:.1f} s: forcing SUMMIT_STOP", p.watchdog_s)});
+  }
+  if (fired != ArrivalReason::none) {
+    s.arrival = fired;
+    s.arrival_t_s = t;
+    s.peak_events_at_arrival = s.peak_events;
+    out.events.push_back({t, "arrival", fmt::format("rule {}: min pitch {:.2f} deg, pitch {:.2f} deg, margin {:.2f} deg, "
+                                                    "peak events {}", to_string(fired), s.min_pitch_deg, in.pitch_deg,
+                                                    s.margin_deg, s.peak_events)});
+    out.command = stop();
+    enter(s, StairPhase::SUMMIT_STOP, in, t, out, fmt::format("arrival ({})", to_string(fired)));
+  }
+}
+
+}  // namespace
+
+StairOutput stair_step(const StairParams& p, StairState& s, const StairInputs& in, double t) {
+  StairOutput out;
+  if (!s.started) {
+    s.started = true;
+    s.phase = StairPhase::UP;
+    s.phase_start_t_s = s.up_start_t_s = s.cadence_start_t_s = s.last_t_s = t;
+    s.in_burst = true;
+    s.phase_odom_x_m = in.odom_x_m;
+    s.phase_odom_y_m = in.odom_y_m;
+    s.phase_yaw_rad = in.yaw_rad;
+  }
+  const double dt = std::max(0.0, t - s.last_t_s);
+  s.last_t_s = t;
+  const double in_phase = t - s.phase_start_t_s;
+  switch (s.phase) {
+    case StairPhase::UP:
+      up_step(p, s, in, t, dt, out);
+      break;
+    case StairPhase::SUMMIT_STOP:
+      out.command = stop();
+      if (in_phase >= p.summit_stop_s) {
+        if (p.summit_back_m > 0.0) enter(s, StairPhase::SUMMIT_BACK, in, t, out, "hold done, re-centring back");
+        else enter(s, StairPhase::SUMMIT_SHIFT, in, t, out, "hold done");
+      }
+      break;
+    case StairPhase::SUMMIT_BACK:
+      out.command = move(-p.summit_shift_speed_mps);
+      if (travelled(s, in) >= p.summit_back_m) enter(s, StairPhase::SUMMIT_STOP2, in, t, out, "retreat done");
+      break;
+    case StairPhase::SUMMIT_STOP2:
+      out.command = stop();
+      if (in_phase >= p.summit_stop_s) enter(s, StairPhase::SUMMIT_SHIFT, in, t, out, "hold done");
+      break;
+    case StairPhase::SUMMIT_SHIFT:
+      // Forward until the body is level (rear feet up on the top), at most summit_shift_max_m.
+      if (std::abs(in.pitch_deg) < p.summit_shift_level_deg) {
+        out.command = stop();
+        enter(s, StairPhase::SUMMIT_TURN, in, t, out, fmt::format("level ({:.1f} deg)", in.pitch_deg));
+      } else if (travelled(s, in) >= p.summit_shift_max_m) {
+        out.command = stop();
+        enter(s, StairPhase::SUMMIT_TURN, in, t, out, "shift limit reached");
+      } else {
+        out.command = move(p.summit_shift_speed_mps);
+      }
+      break;
+    case StairPhase::SUMMIT_TURN: {
+      const double turned = in.yaw_rad - s.phase_yaw_rad;
+      const double goal = p.summit_turn_deg * 3.14159265358979323846 / 180.0;
+      if (std::abs(turned) >= std::abs(goal) - 0.02) {
+        out.command = stop();
+        enter(s, StairPhase::DOWN, in, t, out, fmt::format("turned {:.1f} deg", turned * 180.0 / 3.14159265358979323846));
+        s.down_max_pitch_deg = 0.0;
+        s.down_level_since_t_s = -1.0;
+      } else {
+        out.command = move(p.yaw_forward_mps, goal > 0 ? p.summit_turn_rate_rps : -p.summit_turn_rate_rps);
+      }
+      break;
+    }
+    case StairPhase::DOWN: {
+      s.down_max_pitch_deg = std::max(s.down_max_pitch_deg, in.pitch_deg);
+      const bool level = std::abs(in.pitch_deg) < p.down_level_deg;
+      if (s.down_max_pitch_deg > p.down_nose_down_deg && level) {
+        if (s.down_level_since_t_s < 0) s.down_level_since_t_s = t;
+      } else {
+        s.down_level_since_t_s = -1.0;
+      }
+      if (s.down_level_since_t_s >= 0 && t - s.down_level_since_t_s >= p.down_level_s) {
+        out.command = stop();
+        enter(s, StairPhase::EXIT, in, t, out, "descended: level again after the nose-down excursion");
+      } else if (travelled(s, in) >= p.down_max_m) {
+        out.command = stop();
+        enter(s, StairPhase::EXIT, in, t, out, "descent distance limit reached");
+      } else {
+        out.command = move(p.down_speed_mps);
+      }
+      break;
+    }
+    case StairPhase::EXIT:
+      out.command = stop();
+      out.done = true;
+      break;
+  }
+  return out;
+}
+
+}  // namespace s2d::nav

@@ -1,0 +1,67 @@
+// Base motion: the locomotion controller's velocity response (first order with acceleration
+// limits), the body height following the feet with a limited climb rate, and the forward stall
+// that makes stepping up 15 cm risers slow (Section 4.4: arrivals took up to 17 s).
+#include <algorithm>
+#include <cmath>
+
+#include "agent/sim/sim.hpp"
+
+namespace s2d::sim {
+namespace {
+
+double approach(double v, double target, double tau_s, double max_rate, double dt) {
+  double dv = (target - v) * std::min(1.0, dt / tau_s);
+  dv = std::clamp(dv, -max_rate * dt, max_rate * dt);
+  return v + dv;
+}
+
+}  // namespace
+
+void base_update(const SimModel& m, SimState& s, double dt) {
+  const SportModel& sp = m.robot.sport;
+  const GaitModel& g = m.robot.gait;
+  if (s.mode == SportMode::fallen) {
+    s.vx_mps = s.vy_mps = s.vyaw_rps = s.ax_mps2 = s.ground_speed_mps = 0.0;
+    s.z_m = std::max(s.z_m - 0.8 * dt, 0.12);  // collapses onto the terrain
+    return;
+  }
+  const bool walking = s.mode == SportMode::locomotion && s.t_s >= s.gait_pause_until_s;
+  const double tvx = walking ? s.target_vx_mps : 0.0;
+  const double tvy = walking ? s.target_vy_mps : 0.0;
+  const double tvyaw = walking ? s.target_vyaw_rps * (s.inplace_gait ? sp.inplace_yaw_efficiency : 1.0) : 0.0;
+  const double vx_before = s.vx_mps;
+  s.vx_mps = approach(s.vx_mps, tvx, sp.velocity_time_constant_s, sp.max_accel_mps2, dt);
+  s.vy_mps = approach(s.vy_mps, tvy, sp.velocity_time_constant_s, sp.max_accel_mps2, dt);
+  s.vyaw_rps = approach(s.vyaw_rps, tvyaw, sp.yaw_time_constant_s, sp.max_yaw_accel_rps2, dt);
+  s.ax_mps2 = dt > 0 ? (s.vx_mps - vx_before) / dt : 0.0;
+
+  // Body height follows the mean foot height; the legs raise it at most climb_rate.
+  double mean_h = 0.0;
+  for (const auto& f : s.feet) mean_h += f.height_m;
+  mean_h /= 4.0;
+  const double stand = s.mode == SportMode::damping ? 0.10 : m.robot.body.standing_height_m;
+  const double z_target = stand + mean_h;
+  // Walking momentum carries the body up a riser; from a standstill the legs lift it slowly.
+  const double momentum = std::clamp(std::abs(s.ground_speed_mps) / g.climb_reference_speed_mps, 0.0, 1.0);
+  const double climb_rate = g.climb_rate_mps * (g.climb_rate_at_rest_fraction + (1.0 - g.climb_rate_at_rest_fraction) * momentum);
+  const double dz = std::clamp((z_target - s.z_m) * std::min(1.0, dt / 0.08), -0.6 * dt, climb_rate * dt);
+  s.z_m += dz;
+  const double deficit = z_target - s.z_m;
+  const double lift = deficit > 0 ? 1.0 - deficit / g.height_deficit_stall_m : 1.0;
+  // Across a steep foot plane the legs are near their reach limits and the stride shrinks.
+  const double slope_deg = rad_to_deg(std::abs(s.plane_pitch_rad));
+  const double stride = 1.0 - std::max(0.0, slope_deg - g.free_slope_deg) / (g.stall_slope_deg - g.free_slope_deg);
+  s.stall_fraction = std::clamp(std::min(lift, stride), g.stall_min_speed_fraction, 1.0);
+
+  s.ground_speed_mps = s.vx_mps * s.stall_fraction;
+  s.pose.yaw_rad += s.vyaw_rps * dt;
+  const Vec2 v_world = rotate({s.ground_speed_mps, s.vy_mps * s.stall_fraction}, s.pose.yaw_rad);
+  s.pose.position_m = s.pose.position_m + dt * v_world;
+
+  // Leg odometry: the body's motion with a scale error, integrated along the reported heading.
+  const Vec2 v_odom = rotate({s.ground_speed_mps * s.odom_scale, s.vy_mps * s.stall_fraction * s.odom_scale},
+                             s.est_yaw_rad);
+  s.odom_m = s.odom_m + dt * v_odom;
+}
+
+}  // namespace s2d::sim

@@ -1,0 +1,226 @@
+#include "db/recorder.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <ctime>
+#include <future>
+#include <thread>
+
+#include "db/recorder_queues.hpp"
+#include "db/sample_rows.hpp"
+#include "db/store_error.hpp"
+#include "db/store_impl.hpp"
+#include "db/trial_rows.hpp"
+#include "db/wall_clock.hpp"
+#include "db/writer_identity.hpp"
+
+namespace s2d::db {
+namespace {
+
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
+bool refused(int rc) {
+  return rc != SQLITE_DONE;
+}
+
+}  // namespace
+
+struct Recorder::State {
+  std::string path;
+  TrialSpec spec;
+  RecorderOptions options;
+  RecorderQueues queues;
+  std::thread writer;
+  std::int64_t trial_id = 0;
+
+  // Set by finish(), read by the writer after `stop`.
+  TrialStatus end_status = TrialStatus::finished;
+  std::string end_note;
+
+  // Guarded by queues.m: the writer publishes these after every commit.
+  RecorderProgress progress;
+  std::string error;  // the writer's failure, if any
+
+  void run(std::promise<std::int64_t>& started);
+  void commit(const sql::Connection& c, RecorderBatch& batch, const StreamCounts& dropped, bool final_commit,
+              rows::TelemetryInsert& tel, rows::TruthInsert& tru, rows::EventInsert& ev,
+              rows::FrameInsert& fr);
+};
+
+void Recorder::State::commit(const sql::Connection& c, RecorderBatch& batch, const StreamCounts& dropped,
+                             bool final_commit, rows::TelemetryInsert& tel, rows::TruthInsert& tru,
+                             rows::EventInsert& ev, rows::FrameInsert& fr) {
+  RecorderProgress next;
+  {
+    std::lock_guard lock(queues.m);
+    next = progress;
+  }
+  sql::Transaction tx(c);
+  // A refused row (duplicate or NaN time) fails only its own statement; the batch goes on.
+  for (const auto& s : batch.telemetry)
+    ++(refused(tel.insert(trial_id, s)) ? next.rejected : next.committed).telemetry;
+  for (const auto& s : batch.truth)
+    ++(refused(tru.insert(trial_id, s)) ? next.rejected : next.committed).truth;
+  for (const auto& e : batch.events)
+    ++(refused(ev.insert(trial_id, e)) ? next.rejected : next.committed).events;
+  for (const auto& f : batch.frames)
+    ++(refused(fr.insert(trial_id, f)) ? next.rejected : next.committed).frames;
+  next.dropped = dropped;
+  rows::write_counts(c, trial_id, next.committed, next.dropped, next.rejected);
+  if (final_commit) rows::end_trial(c, trial_id, end_status, end_note, now_utc_ns());
+  tx.commit();
+  ++next.commits;
+  next.writer_cpu_s = thread_cpu_s();
+  {
+    std::lock_guard lock(queues.m);
+    progress = next;
+  }
+  if (options.on_commit) options.on_commit(next);
+}
+
+void Recorder::State::run(std::promise<std::int64_t>& started) {
+  std::optional<TrialStore> store;
+  try {
+    store.emplace(TrialStore::open(path, TrialStore::Access::create));
+    const sql::Connection& c = store->impl().conn;
+    const WriterIdentity me = current_writer();
+    sql::Transaction tx(c);
+    trial_id = rows::insert_trial(c, spec, now_utc_ns(), &me);
+    tx.commit();
+  } catch (...) {
+    started.set_exception(std::current_exception());
+    return;
+  }
+  started.set_value(trial_id);
+
+  const sql::Connection& c = store->impl().conn;
+  bool failed = false;
+  try {
+    auto tel = rows::telemetry_insert(c);
+    auto tru = rows::truth_insert(c);
+    rows::EventInsert ev(c);
+    rows::FrameInsert fr(c);
+    const auto interval = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(options.commit_interval_s));
+    RecorderBatch batch;
+    StreamCounts dropped, dropped_committed;
+    for (bool stopping = false; !stopping;) {
+      {
+        std::unique_lock lock(queues.m);
+        queues.wake.wait_until(lock, std::chrono::steady_clock::now() + interval,
+                               [&] { return queues.stop || queues.front.size() >= options.batch_rows; });
+        batch.swap(queues.front);
+        dropped = queues.dropped;
+        stopping = queues.stop;
+        if (stopping) queues.closed = true;
+      }
+      const bool drops_changed =
+          dropped.telemetry != dropped_committed.telemetry || dropped.truth != dropped_committed.truth ||
+          dropped.events != dropped_committed.events || dropped.frames != dropped_committed.frames;
+      if (batch.size() > 0 || drops_changed || stopping) {
+        commit(c, batch, dropped, stopping, tel, tru, ev, fr);
+        dropped_committed = dropped;
+      }
+      batch.clear();
+    }
+  } catch (const std::exception& e) {
+    failed = true;
+    std::lock_guard lock(queues.m);
+    error = e.what();
+    queues.closed = true;
+    queues.writer_failed = true;
+  }
+  if (failed) {
+    // Best effort: the file may be full or gone; what was committed stays committed.
+    try {
+      std::string why;
+      {
+        std::lock_guard lock(queues.m);
+        why = error;
+      }
+      rows::end_trial(c, trial_id, TrialStatus::aborted, "recorder failed: " + why, now_utc_ns());
+    } catch (const std::exception&) {
+    }
+  }
+}
+
+Recorder::Recorder(const std::string& db_path, const TrialSpec& spec, RecorderOptions options)
+    : state_(std::make_unique<State>()) {
+  if (!(options.commit_interval_s > 0.0) || options.batch_rows == 0) {
+    throw ConfigError("recorder: commit interval must be > 0 s and batch rows > 0");
+  }
+  state_->path = db_path;
+  state_->spec = spec;
+  state_->options = std::move(options);
+  std::promise<std::int64_t> started;
+  auto id = started.get_future();
+  state_->writer = std::thread([this, &started] { state_->run(started); });
+  try {
+    trial_id_ = id.get();
+  } catch (...) {
+    state_->writer.join();
+    throw;
+  }
+}
+
+Recorder::~Recorder() {
+  if (state_ && state_->writer.joinable()) {
+    try {
+      finish(TrialStatus::aborted, "recorder destroyed before finish()");
+    } catch (const std::exception&) {
+    }
+  }
+}
+
+bool Recorder::record(const TelemetrySample& s) {
+  auto& q = state_->queues;
+  return q.push(q.front.telemetry, state_->options.telemetry_capacity, q.dropped.telemetry,
+                TelemetrySample(s), state_->options.batch_rows);
+}
+bool Recorder::record(const TruthSample& s) {
+  auto& q = state_->queues;
+  return q.push(q.front.truth, state_->options.truth_capacity, q.dropped.truth, TruthSample(s),
+                state_->options.batch_rows);
+}
+bool Recorder::record(const TrialEvent& e) {
+  auto& q = state_->queues;
+  return q.push(q.front.events, state_->options.event_capacity, q.dropped.events, TrialEvent(e),
+                state_->options.batch_rows);
+}
+bool Recorder::record(RoiFrame frame) {
+  auto& q = state_->queues;
+  return q.push(q.front.frames, state_->options.frame_capacity, q.dropped.frames, std::move(frame),
+                state_->options.batch_rows);
+}
+
+RecorderProgress Recorder::finish(TrialStatus status, const std::string& note) {
+  if (status != TrialStatus::finished && status != TrialStatus::aborted) {
+    throw ConfigError("a recording ends as finished or aborted");
+  }
+  if (!state_->writer.joinable())
+    throw StoreError(fmt::format("{}: recording already finished", state_->path));
+  {
+    std::lock_guard lock(state_->queues.m);
+    state_->end_status = status;
+    state_->end_note = note;
+    state_->queues.stop = true;
+  }
+  state_->queues.wake.notify_one();
+  state_->writer.join();
+  std::lock_guard lock(state_->queues.m);
+  if (!state_->error.empty())
+    throw StoreError("recorder failed: " + state_->error);
+  return state_->progress;
+}
+
+RecorderProgress Recorder::progress() const {
+  std::lock_guard lock(state_->queues.m);
+  return state_->progress;
+}
+
+}  // namespace s2d::db

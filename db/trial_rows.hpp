@@ -1,0 +1,32 @@
+// Internal to db/: writing a trial's own row (start, progress counters, end) and reading it back.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "db/records.hpp"
+#include "db/sqlite_util.hpp"
+#include "db/writer_identity.hpp"
+
+namespace s2d::db::rows {
+
+// Checks the spec against the store's vocabularies (kind, campaign, JSON) with messages naming the
+// value, then inserts the trial as 'running' and, with a campaign, its cell membership.
+// Call inside a transaction.
+std::int64_t insert_trial(const sql::Connection& c, const TrialSpec& spec, std::int64_t start_utc_ns,
+                          const WriterIdentity* writer);
+
+// Absolute per-stream counters, written in the same transaction as the rows they count.
+void write_counts(const sql::Connection& c, std::int64_t trial_id, const StreamCounts& rows,
+                  const StreamCounts& dropped, const StreamCounts& rejected);
+
+void end_trial(const sql::Connection& c, std::int64_t trial_id, TrialStatus status, const std::string& note,
+               std::int64_t end_utc_ns);
+
+// The trial's row, or nullopt.
+std::optional<TrialInfo> read_trial(const sql::Connection& c, std::int64_t trial_id);
+std::vector<TrialInfo> read_trials(const sql::Connection& c);
+
+std::vector<std::string> trial_kinds(const sql::Connection& c);
+
+}  // namespace s2d::db::rows

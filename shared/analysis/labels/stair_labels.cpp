@@ -1,0 +1,100 @@
+#include "shared/analysis/labels/stair_labels.hpp"
+
+#include <algorithm>
+
+#include "shared/trace/sub_states.hpp"
+
+namespace s2d {
+namespace {
+
+bool in_stair(const TelemetrySample& s) { return s.upper_state == UpperState::STAIR_TRAVERSAL; }
+StairPhase phase(const TelemetrySample& s) { return static_cast<StairPhase>(s.sub_state); }
+
+}  // namespace
+
+double four_foot_dwell_s(const std::vector<TelemetrySample>& tel, double t0, double t1, double threshold) {
+  double best = 0.0, since = -1.0, last_t = t0;
+  for (const auto& s : tel) {
+    if (s.t_s < t0) continue;
+    if (s.t_s > t1) break;
+    const bool all = std::all_of(s.foot_force.begin(), s.foot_force.end(), [&](float f) { return f > threshold; });
+    if (all) {
+      if (since < 0) since = s.t_s;
+      best = std::max(best, s.t_s - since);
+    } else {
+      since = -1.0;
+    }
+    last_t = s.t_s;
+  }
+  (void)last_t;
+  return best;
+}
+
+StairTraceLabel stair_trace_label(const std::vector<TelemetrySample>& tel, const StairCriterion& c) {
+  StairTraceLabel l;
+  for (const auto& s : tel) {
+    if (!in_stair(s)) {
+      if (l.stair_seen && l.summit_end_t_s < 0) l.summit_end_t_s = s.t_s;  // left the stair early
+      continue;
+    }
+    if (!l.stair_seen) {
+      l.stair_seen = true;
+      l.stair_start_t_s = s.t_s;
+    }
+    const StairPhase ph = phase(s);
+    if (l.arrival_t_s < 0 && ph != StairPhase::UP) l.arrival_t_s = s.t_s;
+    if (l.summit_end_t_s < 0 && (ph == StairPhase::SUMMIT_TURN || ph == StairPhase::DOWN || ph == StairPhase::EXIT))
+      l.summit_end_t_s = s.t_s;
+    if (ph == StairPhase::UP) l.min_pitch_deg = std::min(l.min_pitch_deg, double(s.imu_pitch_deg));
+  }
+  if (!l.stair_seen) return l;
+  const double end = l.summit_end_t_s >= 0 ? l.summit_end_t_s : tel.back().t_s;
+  if (l.summit_end_t_s < 0) l.summit_end_t_s = end;
+  for (const auto& s : tel) {
+    if (s.t_s < l.stair_start_t_s) continue;
+    if (s.t_s >= end && s.t_s != tel.back().t_s) break;
+    l.max_nose_down_deg = std::max(l.max_nose_down_deg, double(s.imu_pitch_deg));
+  }
+  // A trial that never declared arrival has no top-platform dwell to speak of: read it from the
+  // moment it left UP (watchdog or never), i.e. the whole summit window after the climb began.
+  const double dwell_from = l.arrival_t_s >= 0 ? l.arrival_t_s : l.stair_start_t_s;
+  l.four_foot_dwell_s = four_foot_dwell_s(tel, dwell_from, end, c.contact_threshold);
+  l.overshoot_pitch_only = l.max_nose_down_deg > c.nose_down_deg;
+  l.overshoot = l.overshoot_pitch_only && l.four_foot_dwell_s < c.dwell_s;
+  return l;
+}
+
+std::optional<std::string> stair_truth_outcome(const std::vector<TelemetrySample>& tel,
+                                               const std::vector<TruthSample>& truth) {
+  const std::size_t n = std::min(tel.size(), truth.size());
+  bool seen = false, overshoot = false, fell = false;
+  int top = -1;
+  for (std::size_t i = 0; i < n; ++i) top = std::max<int>(top, *std::max_element(truth[i].foot_level.begin(), truth[i].foot_level.end()));
+  double hold_end_on_top = -1;  // 1 on top, 0 not, -1 unknown
+  bool summit = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& s = tel[i];
+    const auto& g = truth[i];
+    if (in_stair(s)) seen = true;
+    if (!seen) continue;
+    const StairPhase ph = phase(s);
+    if (in_stair(s) && (ph == StairPhase::SUMMIT_TURN || ph == StairPhase::DOWN || ph == StairPhase::EXIT)) summit = false;
+    if (summit && g.far_edge_m < 0.0 && (g.foot_level[kFR] < top || g.foot_level[kFL] < top)) overshoot = true;
+    if (g.fall) fell = true;
+    // The arrival hold ends when SUMMIT_STOP is left; the robot stands still then.
+    if (hold_end_on_top < 0 && i > 0 && in_stair(tel[i - 1]) && phase(tel[i - 1]) == StairPhase::SUMMIT_STOP &&
+        !(in_stair(s) && ph == StairPhase::SUMMIT_STOP))
+      hold_end_on_top = truth[i - 1].on_top ? 1 : 0;
+  }
+  if (!seen) return std::nullopt;
+  if (overshoot) return std::string("overshoot");
+  if (fell) return std::string("fall");
+  if (hold_end_on_top == 0) return std::string("non_arrival");
+  if (hold_end_on_top < 0) {
+    // The trial ended before the hold did: judge on the last pose.
+    if (!truth[n - 1].on_top) return std::string("non_arrival");
+  }
+  return std::string("safe");
+}
+
+}  // namespace s2d

@@ -1,0 +1,161 @@
+// Static and scripted checks of the simulated Go2's physics on the paper's course (issue 2, 5).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "tests/sim/sim_fixtures.hpp"
+
+namespace s2d {
+namespace {
+
+using test::model_at;
+using test::move;
+using test::run_for;
+using test::stop;
+
+// The stair course's platform: centre (4.3, 0.9), climbed from the north heading south (yaw -90).
+// Along the climb axis u = 0 at the L1 riser: y = 1.35 - u; the foot-row midpoint sits at the body origin.
+Vec2 on_climb_axis(double u_m) { return {4.3, 1.35 - u_m}; }
+double deg(double rad) { return rad_to_deg(rad); }
+
+TEST(SimPhysics, FrontFeetOnL2RearOnFloorPitchesNoseUp) {
+  // Foot rows at u = -0.08 +- 0.18: front feet at u = 0.10..0.20 (L2), rear at u = -0.26 (floor).
+  const auto m = model_at("stair", on_climb_axis(-0.03), -90);
+  sim::SimState s = sim::init_state(m, 1);
+  ASSERT_EQ(s.feet[kFR].level, 1);
+  ASSERT_EQ(s.feet[kFL].level, 1);
+  ASSERT_EQ(s.feet[kRR].level, -1);
+  run_for(m, s, 2.0, stop());
+  EXPECT_LT(deg(s.pitch_rad), -15.0);                   // nose up = negative (Unitree)
+  EXPECT_LT(deg(s.sensors.imu_rpy_rad[1]), -15.0);      // the IMU reports it once settled
+  EXPECT_NEAR(deg(s.sensors.imu_rpy_rad[1]), deg(s.pitch_rad), 1.0);
+}
+
+TEST(SimPhysics, CentredOnL3IsLevel) {
+  const auto m = model_at("stair", {4.3, 0.9}, -90);
+  sim::SimState s = sim::init_state(m, 2);
+  run_for(m, s, 2.0, stop());
+  for (const auto& f : s.feet) EXPECT_EQ(f.level, 2);
+  EXPECT_TRUE(sim::truth(m, s).on_top);
+  EXPECT_NEAR(deg(s.sensors.imu_rpy_rad[1]), 0.0, 1.0);
+  EXPECT_NEAR(deg(s.sensors.imu_rpy_rad[0]), 0.0, 1.0);
+}
+
+TEST(SimPhysics, WalkingOffTheFarEdgeOfL3PitchesNoseDownPastTwelve) {
+  const auto m = model_at("stair", {4.3, 0.9}, -90);
+  sim::SimState s = sim::init_state(m, 3);
+  double max_imu = -90.0;
+  run_for(m, s, 2.5, move(0.3), [&](const sim::SimState& x) { max_imu = std::max(max_imu, deg(x.sensors.imu_rpy_rad[1])); });
+  EXPECT_GT(max_imu, 12.0);
+  EXPECT_LT(sim::truth(m, s).far_edge_m, 0.0);  // the front feet are past the far edge
+}
+
+TEST(SimPhysics, RealClimbGivesOneDeepNoseUpExcursionThenLevelOnL3) {
+  auto m = model_at("stair", {4.3, 1.83}, -90);  // the stair course's start, ~0.3 m from the riser
+  sim::SimState s = sim::init_state(m, 4);
+  double min_imu = 0.0;
+  int excursions = 0;
+  bool below = false;
+  // Climb (at a speed whose trot stride fits the 14 cm four-feet-on-L3 window) until all four feet
+  // are on L3, then stop and let it settle.
+  for (int k = 0; k < 15000 && !sim::truth(m, s).on_top; ++k) {
+    if (k % 50 == 0) sim::send_command(m, s, move(0.2));
+    sim::step(m, s, sim::kStep_s);
+    const double p = deg(s.sensors.imu_rpy_rad[1]);
+    min_imu = std::min(min_imu, p);
+    if (!below && p < -24.5) {
+      below = true;
+      ++excursions;
+    } else if (below && p > -20.0) {
+      below = false;
+    }
+  }
+  ASSERT_TRUE(sim::truth(m, s).on_top) << "never got all four feet on L3";
+  run_for(m, s, 2.5, stop());
+  EXPECT_LT(min_imu, -24.5);
+  EXPECT_EQ(excursions, 1);  // a single continuous excursion, not one per level (Section 4.4)
+  EXPECT_GT(deg(s.sensors.imu_rpy_rad[1]), min_imu + 16.0);  // a definite return toward level
+  EXPECT_FALSE(s.fallen);
+}
+
+TEST(SimPhysics, StandingFootForcesAboveThresholdAndTrotAlternatesPairs) {
+  const auto m = model_at("line", {2.6, 0.47}, 90);
+  sim::SimState s = sim::init_state(m, 5);
+  run_for(m, s, 1.0, stop());
+  for (float f : s.sensors.foot_force) {
+    EXPECT_GT(f, 24.0f);  // paper: above ~28 standing, threshold 24
+    EXPECT_LT(f, 50.0f);
+  }
+  // In the trot one diagonal pair carries the load while the other swings (~0 in the air).
+  int pair_a = 0, pair_b = 0, samples = 0;
+  run_for(m, s, 0.5, move(0.3));
+  run_for(m, s, 1.0, move(0.3), [&](const sim::SimState& x) {
+    const auto& f = x.sensors.foot_force;
+    ++samples;
+    if (f[kFR] > 24 && f[kRL] > 24 && f[kFL] < 10 && f[kRR] < 10) ++pair_a;
+    if (f[kFL] > 24 && f[kRR] > 24 && f[kFR] < 10 && f[kRL] < 10) ++pair_b;
+  });
+  EXPECT_GT(pair_a, samples / 4);
+  EXPECT_GT(pair_b, samples / 4);
+}
+
+TEST(SimPhysics, CorridorRangesMatchTheGeometry) {
+  // Leg 1 of the corridor: axis y = 3.5, free width 0.55 m, outer east wall face at x = 4.575.
+  const auto m = model_at("corridor", {3.6, 3.5}, 0);
+  sim::SimState s = sim::init_state(m, 6);
+  run_for(m, s, 0.5, stop());
+  EXPECT_NEAR(s.sensors.range_left_m, 0.275, 0.015);
+  EXPECT_NEAR(s.sensors.range_right_m, 0.275, 0.015);
+  EXPECT_NEAR(s.sensors.range_front_m, 4.575 - 3.6, 0.015);
+  // Half a metre before the corridor nothing is beside the robot: the beams read their maximum.
+  const auto open = model_at("corridor", {2.6, 3.5}, 0);
+  sim::SimState o = sim::init_state(open, 6);
+  run_for(open, o, 0.5, stop());
+  EXPECT_NEAR(o.sensors.range_left_m, 2.0, 0.015);
+}
+
+TEST(SimPhysics, InPlaceYawInTheCorridorTouchesTheWalls) {
+  const auto m = model_at("corridor", {4.0, 3.5}, 0);
+  sim::SimState s = sim::init_state(m, 7);
+  bool contact = false;
+  run_for(m, s, 4.0, move(0.0, -0.5), [&](const sim::SimState& x) { contact = contact || x.in_contact; });
+  EXPECT_TRUE(contact);  // the 0.83 m swept disc cannot fit a 0.55 m corridor (Section 4.3)
+  EXPECT_GT(s.max_penetration_m, 0.0);
+}
+
+TEST(SimPhysics, SameSeedIsBitIdenticalAndAnotherSeedDiffers) {
+  auto trace = [](std::uint64_t seed) {
+    const auto m = test::model("stair");
+    sim::SimState s = sim::init_state(m, seed);
+    std::vector<float> out;
+    run_for(m, s, 6.0, move(0.3), [&](const sim::SimState& x) {
+      out.push_back(x.sensors.imu_rpy_rad[1]);
+      out.push_back(x.sensors.foot_force[0]);
+      out.push_back(x.sensors.range_front_m);
+      out.push_back(x.sensors.odom_position_m[0]);
+    });
+    return out;
+  };
+  const auto a = trace(11), b = trace(11), c = trace(12);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_TRUE(std::equal(a.begin(), a.end(), b.begin()));
+  EXPECT_FALSE(std::equal(a.begin(), a.end(), c.begin()));
+}
+
+TEST(SimPhysics, OdometryDriftsOnTheStairs) {
+  // Leg odometry keeps the step-up slips: after the climb its error is centimetres, not zero.
+  double worst = 0.0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const auto m = model_at("stair", {4.3, 1.83}, -90);
+    sim::SimState s = sim::init_state(m, seed);
+    run_for(m, s, 7.0, move(0.25));
+    const double truth_travel = 1.83 - s.pose.position_m.y;
+    worst = std::max(worst, std::abs(s.odom_m.x - truth_travel));
+  }
+  EXPECT_GT(worst, 0.02);
+  EXPECT_LT(worst, 0.25);
+}
+
+}  // namespace
+}  // namespace s2d

@@ -1,0 +1,68 @@
+# Runs the built `s2d stats ablation` and checks its contract (ctest drives it with -P):
+#   -DS2D=<binary> -DDATA=<tests/stats/data>
+# 1. A malformed CSV exits 2 with exactly one line on stderr naming the file, line and column.
+# 2. table8.csv with --json exits 0 and prints parsable JSON with the documented values.
+# 3. table8.csv without --json exits 0 and prints the readable table.
+execute_process(COMMAND ${S2D} stats ablation --cells ${DATA}/malformed.csv --json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2)
+  message(FATAL_ERROR "malformed.csv: exit code ${rc}, expected 2 (stderr: ${err})")
+endif()
+string(STRIP "${err}" err_line)
+string(FIND "${err_line}" "\n" nl)
+if(NOT nl EQUAL -1 OR err_line STREQUAL "")
+  message(FATAL_ERROR "malformed.csv: expected one line on stderr, got:\n${err}")
+endif()
+if(NOT err_line MATCHES "malformed\\.csv:3: column 4 \\(overshoot\\): 16 exceeds n = 15")
+  message(FATAL_ERROR "malformed.csv: message does not name file, line and column: ${err_line}")
+endif()
+if(NOT out STREQUAL "")
+  message(FATAL_ERROR "malformed.csv: expected nothing on stdout, got: ${out}")
+endif()
+
+execute_process(COMMAND ${S2D} stats ablation --cells ${DATA}/does-not-exist.csv
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2)
+  message(FATAL_ERROR "missing file: exit code ${rc}, expected 2 (stderr: ${err})")
+endif()
+
+execute_process(COMMAND ${S2D} stats ablation --cells ${DATA}/table8.csv --json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "table8.csv: exit code ${rc} (stderr: ${err})")
+endif()
+string(JSON ncells ERROR_VARIABLE jerr LENGTH "${out}" cells)
+if(jerr)
+  message(FATAL_ERROR "table8.csv: output is not the expected JSON: ${jerr}\n${out}")
+endif()
+if(NOT ncells EQUAL 9)
+  message(FATAL_ERROR "table8.csv: ${ncells} cells, expected 9")
+endif()
+string(JSON k GET "${out}" pooled continuous 0)
+string(JSON n GET "${out}" pooled continuous 1)
+string(JSON ks GET "${out}" pooled settle 0)
+if(NOT k EQUAL 22 OR NOT n EQUAL 45 OR NOT ks EQUAL 1)
+  message(FATAL_ERROR "table8.csv: pooled ${k}/${n} vs ${ks}, expected 22/45 vs 1/45")
+endif()
+string(JSON chi2cc GET "${out}" cmh chi2_cc)
+string(JSON lo GET "${out}" cells 0 wilson95 0)
+string(JSON nlog GET "${out}" logistic n)
+string(JSON nrates LENGTH "${out}" fisher_per_rate)
+if(NOT chi2cc MATCHES "^22\\.700" OR NOT lo MATCHES "^0\\.1517" OR NOT nlog EQUAL 65 OR NOT nrates EQUAL 4)
+  message(FATAL_ERROR "table8.csv: chi2_cc=${chi2cc} wilson95[0]=${lo} logistic.n=${nlog} rates=${nrates}")
+endif()
+string(JSON fp GET "${out}" pooled fisher_p)
+if(NOT fp MATCHES "^2\\.40")
+  message(FATAL_ERROR "table8.csv: pooled fisher_p ${fp}, expected 2.40e-07")
+endif()
+string(JSON beta GET "${out}" logistic beta)
+if(NOT beta MATCHES "^63\\.6")
+  message(FATAL_ERROR "table8.csv: logistic beta ${beta}, expected 63.6")
+endif()
+
+execute_process(COMMAND ${S2D} stats ablation --cells ${DATA}/table8.csv
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "Pooled over 30/20/15 Hz at 0\\.30 m/s: continuous 22/45, settle 1/45")
+  message(FATAL_ERROR "table8.csv text: exit ${rc}\n${out}${err}")
+endif()
+message(STATUS "s2d stats ablation: CLI contract holds")
