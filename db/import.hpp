@@ -15,13 +15,13 @@
 namespace s2d::db {
 
 struct ImportRequest {
-  std::string telemetry_csv;                 // required: one row per control-loop iteration
-  std::string truth_csv;                     // optional ("" = none): simulator ground truth, every column
-  std::string events_csv;                    // optional: t_s, kind, detail
-  std::string labels_csv;                    // optional: source, coder, revision, outcome, labelled_utc, note
-  std::string annotations_csv;               // optional: t_begin_s, t_end_s, kind, text, author, created_utc
-  std::string frames_csv;                    // optional: t_s, width, height, encoding, file (images beside it)
-  TrialSpec spec;                            // kind, origin, configuration, seed, versions, campaign cell
+  std::string telemetry_csv;    // required: one row per control-loop iteration
+  std::string truth_csv;        // optional ("" = none): simulator ground truth, every column
+  std::string events_csv;       // optional: t_s, kind, detail
+  std::string labels_csv;       // optional: source, coder, revision, outcome, labelled_utc, note
+  std::string annotations_csv;  // optional: t_begin_s, t_end_s, kind, text, author, created_utc
+  std::string frames_csv;       // optional: t_s, width, height, encoding, file (images beside it)
+  TrialSpec spec;               // kind, origin, configuration, seed, versions, campaign cell
   std::optional<std::int64_t> start_utc_ns;  // when the trial ran; default: the time of the import
   TrialStatus status = TrialStatus::finished;
 };

@@ -30,6 +30,26 @@ bool refused(int rc) {
 
 }  // namespace
 
+// Everything the writer runs per commit, prepared once: parsing BEGIN/COMMIT and the counter update
+// anew each time was a visible share of the cost of a small (500 Hz) commit.
+struct WriterStatements {
+  explicit WriterStatements(const sql::Connection& c)
+      : begin(c, "BEGIN IMMEDIATE"),
+        commit(c, "COMMIT"),
+        telemetry(rows::telemetry_insert(c)),
+        truth(rows::truth_insert(c)),
+        events(c),
+        frames(c),
+        counts(c) {}
+  sql::Statement begin;
+  sql::Statement commit;
+  rows::TelemetryInsert telemetry;
+  rows::TruthInsert truth;
+  rows::EventInsert events;
+  rows::FrameInsert frames;
+  rows::CountsUpdate counts;
+};
+
 struct Recorder::State {
   std::string path;
   TrialSpec spec;
@@ -47,33 +67,37 @@ struct Recorder::State {
   std::string error;  // the writer's failure, if any
 
   void run(std::promise<std::int64_t>& started);
-  void commit(const sql::Connection& c, RecorderBatch& batch, const StreamCounts& dropped, bool final_commit,
-              rows::TelemetryInsert& tel, rows::TruthInsert& tru, rows::EventInsert& ev,
-              rows::FrameInsert& fr);
+  void commit(const sql::Connection& c, WriterStatements& st, RecorderBatch& batch,
+              const StreamCounts& dropped, bool final_commit);
 };
 
-void Recorder::State::commit(const sql::Connection& c, RecorderBatch& batch, const StreamCounts& dropped,
-                             bool final_commit, rows::TelemetryInsert& tel, rows::TruthInsert& tru,
-                             rows::EventInsert& ev, rows::FrameInsert& fr) {
+void Recorder::State::commit(const sql::Connection& c, WriterStatements& st, RecorderBatch& batch,
+                             const StreamCounts& dropped, bool final_commit) {
   RecorderProgress next;
   {
     std::lock_guard lock(queues.m);
     next = progress;
   }
-  sql::Transaction tx(c);
-  // A refused row (duplicate or NaN time) fails only its own statement; the batch goes on.
-  for (const auto& s : batch.telemetry)
-    ++(refused(tel.insert(trial_id, s)) ? next.rejected : next.committed).telemetry;
-  for (const auto& s : batch.truth)
-    ++(refused(tru.insert(trial_id, s)) ? next.rejected : next.committed).truth;
-  for (const auto& e : batch.events)
-    ++(refused(ev.insert(trial_id, e)) ? next.rejected : next.committed).events;
-  for (const auto& f : batch.frames)
-    ++(refused(fr.insert(trial_id, f)) ? next.rejected : next.committed).frames;
-  next.dropped = dropped;
-  rows::write_counts(c, trial_id, next.committed, next.dropped, next.rejected);
-  if (final_commit) rows::end_trial(c, trial_id, end_status, end_note, now_utc_ns());
-  tx.commit();
+  st.begin.run();
+  try {
+    // A refused row (duplicate or NaN time) fails only its own statement; the batch goes on.
+    for (const auto& s : batch.telemetry) {
+      ++(refused(st.telemetry.insert(trial_id, s)) ? next.rejected : next.committed).telemetry;
+    }
+    for (const auto& s : batch.truth)
+      ++(refused(st.truth.insert(trial_id, s)) ? next.rejected : next.committed).truth;
+    for (const auto& e : batch.events)
+      ++(refused(st.events.insert(trial_id, e)) ? next.rejected : next.committed).events;
+    for (const auto& f : batch.frames)
+      ++(refused(st.frames.insert(trial_id, f)) ? next.rejected : next.committed).frames;
+    next.dropped = dropped;
+    st.counts.write(trial_id, next.committed, next.dropped, next.rejected);
+    if (final_commit) rows::end_trial(c, trial_id, end_status, end_note, now_utc_ns());
+    st.commit.run();
+  } catch (...) {
+    sqlite3_exec(c.get(), "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
   ++next.commits;
   next.writer_cpu_s = thread_cpu_s();
   {
@@ -99,12 +123,13 @@ void Recorder::State::run(std::promise<std::int64_t>& started) {
   started.set_value(trial_id);
 
   const sql::Connection& c = store->impl().conn;
+  // The rows reference only this trial, inserted above on this connection: checking the parent key of
+  // every row would cost ~5% of the insert rate and prove nothing. `s2d db check` runs the full
+  // foreign-key check.
+  c.exec("PRAGMA foreign_keys = OFF", "recorder connection");
   bool failed = false;
   try {
-    auto tel = rows::telemetry_insert(c);
-    auto tru = rows::truth_insert(c);
-    rows::EventInsert ev(c);
-    rows::FrameInsert fr(c);
+    WriterStatements st(c);
     const auto interval = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
         std::chrono::duration<double>(options.commit_interval_s));
     RecorderBatch batch;
@@ -123,7 +148,7 @@ void Recorder::State::run(std::promise<std::int64_t>& started) {
           dropped.telemetry != dropped_committed.telemetry || dropped.truth != dropped_committed.truth ||
           dropped.events != dropped_committed.events || dropped.frames != dropped_committed.frames;
       if (batch.size() > 0 || drops_changed || stopping) {
-        commit(c, batch, dropped, stopping, tel, tru, ev, fr);
+        commit(c, st, batch, dropped, stopping);
         dropped_committed = dropped;
       }
       batch.clear();
@@ -213,8 +238,7 @@ RecorderProgress Recorder::finish(TrialStatus status, const std::string& note) {
   state_->queues.wake.notify_one();
   state_->writer.join();
   std::lock_guard lock(state_->queues.m);
-  if (!state_->error.empty())
-    throw StoreError("recorder failed: " + state_->error);
+  if (!state_->error.empty()) throw StoreError("recorder failed: " + state_->error);
   return state_->progress;
 }
 

@@ -109,19 +109,26 @@ std::int64_t insert_trial(const sql::Connection& c, const TrialSpec& spec, std::
   return id;
 }
 
-void write_counts(const sql::Connection& c, std::int64_t trial_id, const StreamCounts& rows,
-                  const StreamCounts& dropped, const StreamCounts& rejected) {
-  sql::Statement st(c,
-                    "UPDATE trials SET n_telemetry = ?, n_truth = ?, n_events = ?, n_frames = ?, "
-                    "dropped_telemetry = ?, dropped_truth = ?, dropped_events = ?, dropped_frames = ?, "
-                    "rejected_telemetry = ?, rejected_truth = ?, rejected_events = ?, rejected_frames = ? "
-                    "WHERE id = ?");
+CountsUpdate::CountsUpdate(const sql::Connection& c)
+    : st_(c,
+          "UPDATE trials SET n_telemetry = ?, n_truth = ?, n_events = ?, n_frames = ?, "
+          "dropped_telemetry = ?, dropped_truth = ?, dropped_events = ?, dropped_frames = ?, "
+          "rejected_telemetry = ?, rejected_truth = ?, rejected_events = ?, rejected_frames = ? "
+          "WHERE id = ?") {}
+
+void CountsUpdate::write(std::int64_t trial_id, const StreamCounts& rows, const StreamCounts& dropped,
+                         const StreamCounts& rejected) {
   int i = 1;
   for (const StreamCounts* s : {&rows, &dropped, &rejected}) {
-    st.bind(i, s->telemetry).bind(i + 1, s->truth).bind(i + 2, s->events).bind(i + 3, s->frames);
+    st_.bind(i, s->telemetry).bind(i + 1, s->truth).bind(i + 2, s->events).bind(i + 3, s->frames);
     i += 4;
   }
-  st.bind(i, trial_id).run();
+  st_.bind(i, trial_id).run();
+}
+
+void write_counts(const sql::Connection& c, std::int64_t trial_id, const StreamCounts& rows,
+                  const StreamCounts& dropped, const StreamCounts& rejected) {
+  CountsUpdate(c).write(trial_id, rows, dropped, rejected);
 }
 
 void end_trial(const sql::Connection& c, std::int64_t trial_id, TrialStatus status, const std::string& note,

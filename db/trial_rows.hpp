@@ -16,7 +16,17 @@ namespace s2d::db::rows {
 std::int64_t insert_trial(const sql::Connection& c, const TrialSpec& spec, std::int64_t start_utc_ns,
                           const WriterIdentity* writer);
 
-// Absolute per-stream counters, written in the same transaction as the rows they count.
+// Absolute per-stream counters, written in the same transaction as the rows they count. Prepared once
+// (the recorder writes them in every commit).
+class CountsUpdate {
+ public:
+  explicit CountsUpdate(const sql::Connection& c);
+  void write(std::int64_t trial_id, const StreamCounts& rows, const StreamCounts& dropped,
+             const StreamCounts& rejected);
+
+ private:
+  sql::Statement st_;
+};
 void write_counts(const sql::Connection& c, std::int64_t trial_id, const StreamCounts& rows,
                   const StreamCounts& dropped, const StreamCounts& rejected);
 

@@ -118,19 +118,30 @@ void BM_Telemetry500Hz(benchmark::State& state) {
     db::Recorder rec(f, spec());
     const auto start = std::chrono::steady_clock::now();
     const int n = static_cast<int>(duration_s * 500.0);
+    // The first second includes creating the store (schema migrations); the steady-state cost is
+    // measured from there to the end.
+    db::RecorderProgress warm;
+    std::chrono::steady_clock::time_point warm_at;
     for (int i = 0; i < n; ++i) {
       std::this_thread::sleep_until(start + std::chrono::microseconds(2000LL * i));
+      if (i == 500) {
+        warm = rec.progress();
+        warm_at = std::chrono::steady_clock::now();
+      }
       rec.record(sample(i));
       if (with_truth)
         rec.record(TruthSample{i * 0.002, 1, 2, 0.3f, 90, 5, 0, 0.3f, {0, 0, 1, 1}, 0, 0, 0, 0, 0.05f});
     }
     auto p = rec.finish();
-    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto end = std::chrono::steady_clock::now();
+    const double wall_s = std::chrono::duration<double>(end - start).count();
+    const double steady_s = std::chrono::duration<double>(end - warm_at).count();
     state.counters["wall_s"] = wall_s;
     state.counters["rows"] = static_cast<double>(p.committed.telemetry + p.committed.truth);
     state.counters["commits"] = static_cast<double>(p.commits);
     state.counters["writer_cpu_s"] = p.writer_cpu_s;
     state.counters["cpu_percent_of_core"] = 100.0 * p.writer_cpu_s / wall_s;
+    state.counters["steady_cpu_percent"] = 100.0 * (p.writer_cpu_s - warm.writer_cpu_s) / steady_s;
     state.counters["dropped"] = static_cast<double>(p.dropped.telemetry + p.dropped.truth);
   }
 }
