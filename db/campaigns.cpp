@@ -5,6 +5,7 @@
 
 #include "db/store_error.hpp"
 #include "db/store_impl.hpp"
+#include "db/trial_rows.hpp"
 #include "db/wall_clock.hpp"
 
 namespace s2d::db {
@@ -58,6 +59,7 @@ void TrialStore::assign_to_campaign(std::int64_t trial_id, const std::string& ca
   }
   if (cell_key.empty()) throw ConfigError("cell key is empty");
   const std::int64_t id = impl_->campaign_id(campaign_name);
+  rows::require_start_after_predictions(impl_->conn, id, campaign_name, cell_key, t.start_utc_ns);
   sql::Statement ins(impl_->conn,
                      "INSERT INTO campaign_trials (campaign_id, trial_id, cell_key) VALUES (?, ?, ?)");
   ins.bind(1, id).bind(2, trial_id).bind(3, cell_key).run();

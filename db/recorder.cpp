@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <future>
@@ -26,6 +27,14 @@ double thread_cpu_s() {
 
 bool refused(int rc) {
   return rc != SQLITE_DONE;
+}
+
+// Room for one batch up front in both buffers, so a steady recording never reallocates.
+void reserve_batch(RecorderBatch& b, const RecorderOptions& o) {
+  b.telemetry.reserve(std::min(o.telemetry_capacity, o.batch_rows));
+  b.truth.reserve(std::min(o.truth_capacity, o.batch_rows));
+  b.events.reserve(std::min(o.event_capacity, o.batch_rows));
+  b.frames.reserve(std::min(o.frame_capacity, o.batch_rows));
 }
 
 }  // namespace
@@ -133,6 +142,7 @@ void Recorder::State::run(std::promise<std::int64_t>& started) {
     const auto interval = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
         std::chrono::duration<double>(options.commit_interval_s));
     RecorderBatch batch;
+    reserve_batch(batch, options);
     StreamCounts dropped, dropped_committed;
     for (bool stopping = false; !stopping;) {
       {
@@ -176,12 +186,15 @@ void Recorder::State::run(std::promise<std::int64_t>& started) {
 
 Recorder::Recorder(const std::string& db_path, const TrialSpec& spec, RecorderOptions options)
     : state_(std::make_unique<State>()) {
-  if (!(options.commit_interval_s > 0.0) || options.batch_rows == 0) {
-    throw ConfigError("recorder: commit interval must be > 0 s and batch rows > 0");
+  if (!(options.commit_interval_s > 0.0 && options.commit_interval_s <= 86400.0) || options.batch_rows == 0) {
+    throw ConfigError(
+        fmt::format("recorder: commit interval {} s must be in (0, 86400] and batch rows {} > 0",
+                    options.commit_interval_s, options.batch_rows));
   }
   state_->path = db_path;
   state_->spec = spec;
   state_->options = std::move(options);
+  reserve_batch(state_->queues.front, state_->options);
   std::promise<std::int64_t> started;
   auto id = started.get_future();
   state_->writer = std::thread([this, &started] { state_->run(started); });

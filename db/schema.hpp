@@ -14,7 +14,7 @@ inline constexpr std::int32_t kApplicationId = 0x53324454;
 // Page size of a new store. A telemetry row is ~250 bytes in a WITHOUT ROWID b-tree: with 16 KiB pages
 // the recorder inserts ~25% more rows per CPU-second than with SQLite's default 4 KiB (fewer page splits
 // and checkpointed pages per row). Fixed when the file is created.
-inline constexpr int kNewStorePageSize = 4096;
+inline constexpr int kNewStorePageSize = 16384;
 
 namespace sql {
 class Connection;

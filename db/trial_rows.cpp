@@ -7,6 +7,7 @@
 
 #include "db/store_error.hpp"
 #include "db/trace_columns.hpp"
+#include "db/wall_clock.hpp"
 
 namespace s2d::db::rows {
 namespace {
@@ -90,6 +91,8 @@ std::int64_t insert_trial(const sql::Connection& c, const TrialSpec& spec, std::
           fmt::format("{}: a trial of campaign '{}' needs a cell key", c.file(), spec.campaign));
     }
   }
+  if (campaign_id != 0)
+    require_start_after_predictions(c, campaign_id, spec.campaign, spec.cell_key, start_utc_ns);
   sql::Statement ins(c,
                      "INSERT INTO trials (kind, origin, config_json, seed, software_version, course_name, "
                      "start_utc_ns, status, writer_pid, writer_start_ticks, writer_boot_id) "
@@ -107,6 +110,23 @@ std::int64_t insert_trial(const sql::Connection& c, const TrialSpec& spec, std::
     member.bind(1, campaign_id).bind(2, id).bind(3, spec.cell_key).run();
   }
   return id;
+}
+
+void require_start_after_predictions(const sql::Connection& c, std::int64_t campaign_id,
+                                     const std::string& campaign, const std::string& cell_key,
+                                     std::int64_t start_utc_ns) {
+  sql::Statement st(
+      c,
+      "SELECT seq, registered_utc_ns FROM predictions p WHERE campaign_id = ? "
+      "AND registered_utc_ns >= ? AND EXISTS (SELECT 1 FROM json_each(p.cells_json) WHERE value = ?) "
+      "ORDER BY seq LIMIT 1");
+  st.bind(1, campaign_id).bind(2, start_utc_ns).bind(3, cell_key);
+  if (st.step()) {
+    throw ConfigError(fmt::format(
+        "{}: a trial starting {} cannot join cell '{}' of campaign '{}': prediction {} for that cell was "
+        "registered later ({}), so it would not precede its data",
+        c.file(), format_utc(start_utc_ns), cell_key, campaign, st.integer(0), format_utc(st.integer(1))));
+  }
 }
 
 CountsUpdate::CountsUpdate(const sql::Connection& c)

@@ -16,6 +16,12 @@ namespace s2d::db::rows {
 std::int64_t insert_trial(const sql::Connection& c, const TrialSpec& spec, std::int64_t start_utc_ns,
                           const WriterIdentity* writer);
 
+// A trial may join a predicted cell only if it starts after every prediction for that cell was
+// registered; otherwise the prediction was not made before its data. Throws ConfigError naming both.
+void require_start_after_predictions(const sql::Connection& c, std::int64_t campaign_id,
+                                     const std::string& campaign, const std::string& cell_key,
+                                     std::int64_t start_utc_ns);
+
 // Absolute per-stream counters, written in the same transaction as the rows they count. Prepared once
 // (the recorder writes them in every commit).
 class CountsUpdate {

@@ -48,8 +48,9 @@ void base_update(const SimModel& m, SimState& s, double dt) {
   s.z_m += dz;
   const double deficit = z_target - s.z_m;
   const double lift = deficit > 0 ? 1.0 - deficit / g.height_deficit_stall_m : 1.0;
-  // Across a steep foot plane the legs are near their reach limits and the stride shrinks.
-  const double slope_deg = rad_to_deg(std::abs(s.plane_pitch_rad));
+  // Climbing across a steep foot plane the legs are near their reach limits (front legs folded,
+  // rear legs at full extension) and the stride shrinks; walking down it, gravity does the work.
+  const double slope_deg = rad_to_deg(std::max(0.0, -s.plane_pitch_rad));
   const double stride = 1.0 - std::max(0.0, slope_deg - g.free_slope_deg) / (g.stall_slope_deg - g.free_slope_deg);
   s.stall_fraction = std::clamp(std::min(lift, stride), g.stall_min_speed_fraction, 1.0);
 

@@ -2,7 +2,8 @@
 // nominal stance position (Raibert: half a stance of travel) and takes the height of the terrain
 // under the touchdown point. A foot placed past an edge lands on the lower level; a riser higher
 // than the swing clearance stops the foot in front of it; a foot with too little tread under it
-// slides off the edge. Stepping stops, with all four feet down, when the robot stands still.
+// slides off the edge. When the robot stands still it squares its stance (each foot stepped back
+// under its hip) and then stops stepping with all four feet down.
 #include <algorithm>
 #include <cmath>
 
@@ -52,13 +53,16 @@ Vec2 resolve_touchdown(const SimModel& m, Vec2 from, double from_h, Vec2 target)
   return target;
 }
 
-void touchdown(const SimModel& m, SimState& s, int i) {
+void touchdown(const SimModel& m, SimState& s, int i, bool squaring) {
   const RobotModel& rm = m.robot;
   const auto nominal = rm.nominal_feet_body_m();
   const double stance_s = rm.gait.stance_duty / rm.gait.trot_frequency_hz;
   // Raibert placement: half a stance of travel ahead, rotated by half a stance of yaw.
-  const Vec2 n = rotate({nominal[i][0], nominal[i][1]}, s.vyaw_rps * stance_s / 2);
-  const Vec2 ahead{s.ground_speed_mps * stance_s / 2, s.vy_mps * s.stall_fraction * stance_s / 2};
+  // Stopping, the controller squares its stance: each foot goes back under its hip.
+  const Vec2 n = squaring ? Vec2{nominal[i][0], nominal[i][1]}
+                          : rotate({nominal[i][0], nominal[i][1]}, s.vyaw_rps * stance_s / 2);
+  const Vec2 ahead = squaring ? Vec2{0.0, 0.0}
+                              : Vec2{s.ground_speed_mps * stance_s / 2, s.vy_mps * s.stall_fraction * stance_s / 2};
   Vec2 target = body_to_world(s.pose, n + ahead);
   FootState& f = s.feet[i];
   const bool near_stairs = m.course.platform && (terrain_at(m, target).level >= 0 ||
@@ -109,6 +113,7 @@ void gait_update(const SimModel& m, SimState& s, double dt) {
     if (commanded || moving) s.stepping = true;
     else return;
   }
+  if (commanded) s.squared_up = {false, false, false, false};
   s.gait_phase = std::fmod(s.gait_phase + g.trot_frequency_hz * dt, 1.0);
   bool all_down = true;
   for (int i = 0; i < 4; ++i) {
@@ -118,12 +123,15 @@ void gait_update(const SimModel& m, SimState& s, double dt) {
       f.in_stance = false;
       f.liftoff_height_m = f.height_m;
     } else if (!f.in_stance && stance) {
-      touchdown(m, s, i);
+      const bool squaring = !commanded && !moving;
+      touchdown(m, s, i, squaring);
+      if (squaring) s.squared_up[i] = true;
     }
     all_down = all_down && f.in_stance;
   }
   // Standing still: stop stepping at the next moment all four feet are down.
-  if (!commanded && !moving && all_down) s.stepping = false;
+  const bool squared = std::all_of(s.squared_up.begin(), s.squared_up.end(), [](bool b) { return b; });
+  if (!commanded && !moving && all_down && squared) s.stepping = false;
 }
 
 }  // namespace s2d::sim

@@ -67,6 +67,7 @@ struct SimState {
   double gait_phase = 0.0;           // [0, 1), pair FR+RL swings after stance_duty [gait]
   std::array<FootState, 4> feet{};   // FR, FL, RR, RL [gait]
   std::uint32_t step_ups = 0;        // touchdowns higher than their lift-off [gait]
+  std::array<bool, 4> squared_up{};  // stopping: foot re-placed at its nominal stance [gait]
 
   // --- attitude (true body) ---
   double pitch_rad = 0.0;            // + nose down [attitude]

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "db/recorder.hpp"
 #include "db/sample_rows.hpp"
@@ -71,8 +72,10 @@ void BM_RecorderSustained(benchmark::State& state) {
     db::RecorderOptions opt;
     opt.telemetry_capacity = static_cast<std::size_t>(n);  // measure the writer, not the drop policy
     auto rec = std::make_unique<db::Recorder>(f, spec(), opt);
+    std::vector<TelemetrySample> samples(static_cast<std::size_t>(n));  // generated outside the timing
+    for (int i = 0; i < n; ++i) samples[static_cast<std::size_t>(i)] = sample(i);
     state.ResumeTiming();
-    for (int i = 0; i < n; ++i) rec->record(sample(i));
+    for (const auto& s : samples) rec->record(s);
     auto p = rec->finish();
     state.PauseTiming();
     cpu_s += p.writer_cpu_s;
@@ -107,7 +110,7 @@ void BM_DirectInsert(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * batch);
 }
-BENCHMARK(BM_DirectInsert)->Arg(1000)->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DirectInsert)->Arg(4096)->Arg(1000)->Arg(10)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 void BM_Telemetry500Hz(benchmark::State& state) {
   const char* env = std::getenv("S2D_BENCH_500HZ_S");

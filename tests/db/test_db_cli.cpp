@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "db/recorder.hpp"
+#include "db/schema.hpp"
+#include "db/sqlite_util.hpp"
 #include "db/trial_store.hpp"
 #include "db_test_support.hpp"
 
@@ -143,6 +145,25 @@ TEST_F(DbCli, ExportImportBackupListAndCampaign) {
   EXPECT_EQ(j["trials"].size(), 1u);
   EXPECT_EQ(j["predictions"][0]["registered_before_first_trial"], true);
   EXPECT_EQ(s2d(dir_, "db export-campaign --db " + db_ + " --campaign nope --json").exit_code, 2);
+}
+
+TEST_F(DbCli, OlderStoreIsCheckedThenMigrated) {
+  const std::string old = dir_.file("v1.db");
+  {
+    sql::Connection c(old, sql::OpenMode::create);
+    migrate(c, 1);
+  }
+  auto check = s2d(dir_, "db check --db " + old);
+  EXPECT_EQ(check.exit_code, 0) << check.out;
+  EXPECT_THAT(check.out, HasSubstr("s2d db migrate"));
+  auto ro = s2d(dir_, "db export --db " + old + " --trial 1 --out " + dir_.file("z"));
+  EXPECT_EQ(ro.exit_code, 2);
+  EXPECT_THAT(ro.err, HasSubstr("older than this s2d's"));
+  auto up = s2d(dir_, "db migrate --db " + old);
+  EXPECT_EQ(up.exit_code, 0) << up.err;
+  EXPECT_THAT(up.out, HasSubstr(fmt::format("schema version {}", kSchemaVersion)));
+  EXPECT_THAT(s2d(dir_, "db check --db " + old).out,
+              HasSubstr(fmt::format("ok (schema version {})", kSchemaVersion)));
 }
 
 }  // namespace

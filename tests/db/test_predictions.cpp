@@ -7,6 +7,7 @@
 
 #include "db/check.hpp"
 #include "db/export.hpp"
+#include "db/import.hpp"
 #include "db/recorder.hpp"
 #include "db/trial_store.hpp"
 #include "db_test_support.hpp"
@@ -81,6 +82,40 @@ TEST(Predictions, RefusedOnceACellHasATrial) {
   EXPECT_THROW(store.register_prediction("nope", {"x"}, "y"), ConfigError);
   EXPECT_THROW(store.register_prediction("abl", {}, "y"), ConfigError);
   EXPECT_THROW(store.register_prediction("abl", {"x"}, ""), ConfigError);
+}
+
+TEST(Predictions, TrialsStartingBeforeTheRegistrationCannotJoinThePredictedCell) {
+  test::ScratchDir dir;
+  const std::string db = dir.file("p.db");
+  const std::string log = dir.file("robot.csv");
+  test::write_text(
+      log, "t_s,imu_pitch_deg,foot_force_fr,foot_force_fl,foot_force_rr,foot_force_rl\n0,1,30,30,30,30\n");
+  std::int64_t earlier = 0;
+  {
+    Recorder rec(db, test::stair_spec());  // recorded before the prediction, outside the campaign
+    rec.finish();
+    earlier = rec.trial_id();
+  }
+  auto store = TrialStore::open(db, TrialStore::Access::read_write);
+  store.create_campaign("abl", "ablation");
+  const auto p = store.register_prediction("abl", {"rate_hz=40,cadence=continuous"}, "43%");
+  ImportRequest req;
+  req.telemetry_csv = log;
+  req.spec = test::stair_spec("abl", "rate_hz=40,cadence=continuous");
+  req.spec.origin = TrialOrigin::hardware;
+  req.start_utc_ns = p.registered_utc_ns - 1'000'000'000;  // data collected a second before the prediction
+  try {
+    import_trial_csv(store, req);
+    FAIL() << "a trial older than its cell's prediction was imported into that cell";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("prediction 1 for that cell was registered later"));
+  }
+  EXPECT_THROW(store.assign_to_campaign(earlier, "abl", "rate_hz=40,cadence=continuous"), ConfigError);
+  store.assign_to_campaign(earlier, "abl", "rate_hz=30,cadence=continuous");  // an unpredicted cell is fine
+  req.start_utc_ns = p.registered_utc_ns + 1;
+  const auto later = import_trial_csv(store, req);
+  EXPECT_EQ(store.trial(later).cell_key, "rate_hz=40,cadence=continuous");
+  EXPECT_TRUE(store.verify_predictions("abl")[0].registered_before);
 }
 
 TEST(Predictions, RewritingARowBreaksTheChain) {

@@ -1,0 +1,133 @@
+// The coordinator's transitions on hand-made sensor snapshots: supervisory range checks, the route
+// as data, each transition an event with its reason.
+#include <gtest/gtest.h>
+
+#include "agent/nav/coordinator.hpp"
+
+namespace s2d::nav {
+namespace {
+
+struct Harness {
+  NavParams p;
+  std::vector<RouteStep> route;
+  CoordinatorState s;
+  RobotSensors r;
+  double t = 0.0;
+  std::vector<TrialEvent> events;
+  CoordinatorOutput out;
+  Harness(std::vector<RouteStep> rt) : route(std::move(rt)) {
+    r.lowstate_stamp_s = r.sport_stamp_s = 0.0;
+    r.range_stamp_s = 0.0;
+    r.range_front_m = r.range_left_m = r.range_right_m = 2.0;
+  }
+  void tick(const LineMeasurement* line = nullptr) {
+    r.range_stamp_s = t;  // a fresh range reading every iteration
+    NavInputs in{t, &r, line, false};
+    out = coordinator_step(p, route, s, in);
+    events.insert(events.end(), out.events.begin(), out.events.end());
+    t += 1.0 / 15.0;
+  }
+  bool saw(const std::string& what) const {
+    for (const auto& e : events)
+      if (e.kind == "transition" && e.detail.find(what) != std::string::npos) return true;
+    return false;
+  }
+};
+
+LineMeasurement line_ahead() {
+  LineMeasurement m;
+  m.valid = true;
+  m.status = LineStatus::ok;
+  m.confidence = 0.9;
+  return m;
+}
+
+TEST(Coordinator, WaitsForEverySensorStream) {
+  Harness h({RouteStep::stair});
+  h.r.range_stamp_s = -1.0;
+  NavInputs in{0.0, &h.r, nullptr, false};
+  const auto out = coordinator_step(h.p, h.route, h.s, in);
+  EXPECT_FALSE(h.s.sensors_ready);
+  EXPECT_EQ(out.command.kind, SportCommandKind::stop_move);
+}
+
+TEST(Coordinator, FrontRangeWithAStairNextStartsTheStairTraversal) {
+  Harness h({RouteStep::stair});
+  h.r.range_front_m = 0.7f;
+  h.tick();
+  EXPECT_EQ(h.s.upper, UpperState::STAIR_TRAVERSAL);
+  EXPECT_TRUE(h.saw("LINE_FOLLOW -> STAIR_TRAVERSAL: front range 0.70 m < 0.80 m: stair encounter"));
+}
+
+TEST(Coordinator, ObstacleInOpenSpaceArcsAwayFromTheNearerSide) {
+  Harness h({RouteStep::obstacle, RouteStep::stair});
+  const auto line = line_ahead();
+  h.tick(&line);
+  EXPECT_EQ(h.s.upper, UpperState::LINE_FOLLOW);
+  h.r.range_front_m = 0.5f;
+  h.r.range_left_m = 0.9f;
+  h.r.range_right_m = 2.0f;
+  h.tick();
+  EXPECT_EQ(h.s.upper, UpperState::OBSTACLE_DETECTED);
+  h.tick();
+  EXPECT_EQ(h.s.upper, UpperState::AVOIDANCE);
+  EXPECT_EQ(h.s.avoid_side, -1);  // more clearance on the right
+  EXPECT_TRUE(h.saw("open space (left 0.90 m, right 2.00 m): arc to the right"));
+}
+
+TEST(Coordinator, CorridorSignatureEntersTheNarrowCorridorManeuver) {
+  Harness h({RouteStep::corridor});
+  const auto line = line_ahead();
+  h.tick(&line);
+  h.r.range_left_m = 0.28f;
+  h.r.range_right_m = 0.27f;
+  h.tick();
+  EXPECT_EQ(h.s.upper, UpperState::LINE_FOLLOW);  // one reading is not yet a signature
+  h.tick();
+  EXPECT_EQ(h.s.upper, UpperState::NARROW_CORRIDOR);
+  EXPECT_TRUE(h.saw("corridor signature"));
+}
+
+TEST(Coordinator, FrontTriggerInsideACorridorChoosesTheCorridor) {
+  Harness h({RouteStep::obstacle});
+  h.r.range_front_m = 0.5f;
+  h.r.range_left_m = 0.3f;
+  h.r.range_right_m = 0.3f;
+  h.tick();
+  h.tick();
+  EXPECT_EQ(h.s.upper, UpperState::NARROW_CORRIDOR);
+}
+
+TEST(Coordinator, LineEndCompletesTheLineRoute) {
+  Harness h({RouteStep::line_end});
+  const auto line = line_ahead();
+  h.tick(&line);
+  LineMeasurement none;
+  for (int i = 0; i < 40 && h.s.upper != UpperState::EXIT; ++i) h.tick(&none);
+  EXPECT_EQ(h.s.upper, UpperState::EXIT);
+  EXPECT_TRUE(h.s.finished);
+  EXPECT_FALSE(h.s.failed);
+  EXPECT_TRUE(h.saw("route complete"));
+}
+
+TEST(Coordinator, LosingTheLineMidRouteFails) {
+  Harness h({RouteStep::obstacle});
+  const auto line = line_ahead();
+  h.tick(&line);
+  LineMeasurement none;
+  for (int i = 0; i < 40 && h.s.upper != UpperState::EXIT; ++i) h.tick(&none);
+  EXPECT_TRUE(h.s.failed);
+  EXPECT_EQ(h.s.failure_mode, "line lost");
+}
+
+TEST(Coordinator, SummitTurnComesFromTheCourse) {
+  Platform p;
+  p.climb_side = Side::north;
+  p.descend_side = Side::west;
+  EXPECT_DOUBLE_EQ(summit_turn_deg(p), -90.0);  // heading south, leave westwards: turn right
+  p.descend_side = Side::east;
+  EXPECT_DOUBLE_EQ(summit_turn_deg(p), 90.0);
+}
+
+}  // namespace
+}  // namespace s2d::nav

@@ -1,0 +1,160 @@
+// The stair traversal machine and its arrival rule on hand-made inputs (Section 4.4, Table 2).
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "agent/nav/stair_arrival.hpp"
+#include "agent/nav/stair_traversal.hpp"
+
+namespace s2d::nav {
+namespace {
+
+constexpr std::array<float, 4> kStanding{30, 30, 30, 30};
+
+StairInputs at(double pitch_deg, double odom_x = 0.0) { return {pitch_deg, 0.0, kStanding, odom_x, 0.0}; }
+
+// Feeds `pitch(t)` at `rate_hz` for `seconds`, with odometry advancing while a move is commanded.
+struct StairRun {
+  StairParams p;
+  StairState s;
+  double t = 0.0, x = 0.0;
+  std::vector<TrialEvent> events;
+  StairOutput last;
+  void feed(double seconds, double rate_hz, const std::function<double(double)>& pitch) {
+    const int n = static_cast<int>(seconds * rate_hz);
+    for (int i = 0; i < n; ++i) {
+      last = stair_step(p, s, at(pitch(t), x), t);
+      events.insert(events.end(), last.events.begin(), last.events.end());
+      if (last.command.kind == SportCommandKind::move) x += last.command.vx_mps / rate_hz;
+      t += 1.0 / rate_hz;
+    }
+  }
+};
+
+TEST(StairArrival, DeepClimbThenRecoveryFiresOnlyAfterBothConditions) {
+  StairParams p;
+  p.cadence = Cadence::continuous;
+  StairState s;
+  s.up_start_t_s = 0.0;
+  // Not deep enough: -24 then level never arrives.
+  for (double t = 0; t < 5; t += 0.05) EXPECT_EQ(arrival_update(p, s, t < 3 ? -24.0 : 0.0, kStanding, t, true), ArrivalReason::none);
+  StairState d;
+  d.up_start_t_s = 0.0;
+  ArrivalReason r = ArrivalReason::none;
+  double fired_at = -1;
+  for (double t = 0; t < 6 && r == ArrivalReason::none; t += 0.05) {
+    const double pitch = t < 3 ? -28.0 : -28.0 + (t - 3) * 10.0;  // recovers 10 deg/s after 3 s
+    r = arrival_update(p, d, pitch, kStanding, t, true);
+    if (r != ArrivalReason::none) fired_at = t;
+  }
+  EXPECT_EQ(r, ArrivalReason::relative);
+  EXPECT_NEAR(fired_at, 3.0 + 1.2, 0.06);  // 12 deg of recovery
+  EXPECT_DOUBLE_EQ(d.min_pitch_deg, -28.0);
+}
+
+TEST(StairArrival, ATransientBeforeTheMinimumClimbTimeNeverFires) {
+  StairParams p;
+  StairState s;
+  s.up_start_t_s = 0.0;
+  // A deep dip and full recovery within the first 2 s (e.g. a stumble on the approach).
+  for (double t = 0; t < 1.99; t += 0.02) {
+    const double pitch = t < 0.6 ? -30.0 : 0.0;
+    EXPECT_EQ(arrival_update(p, s, pitch, kStanding, t, true), ArrivalReason::none) << t;
+  }
+  // Once 2 s have passed, the same history does fire.
+  EXPECT_EQ(arrival_update(p, s, 0.0, kStanding, 2.01, true), ArrivalReason::relative);
+}
+
+TEST(StairArrival, UnsettledSamplesNeitherSetTheMinimumNorFire) {
+  StairParams p;
+  StairState s;
+  s.up_start_t_s = 0.0;
+  EXPECT_EQ(arrival_update(p, s, -35.0, kStanding, 3.0, false), ArrivalReason::none);
+  EXPECT_FALSE(s.have_min);
+  EXPECT_EQ(s.peak_events, 1);  // peaks are counted on every sample
+  EXPECT_EQ(arrival_update(p, s, -10.0, kStanding, 3.1, true), ArrivalReason::none);  // min is -10 now
+}
+
+TEST(StairArrival, MarginSixteenNeedsMoreRecoveryThanTwelve) {
+  StairParams p12, p16;
+  p16.recovery_margin_deg = 16.0;
+  StairState a, b;
+  const double pitches[] = {-28.2, -28.2, -13.0};  // rear feet on L2: 15.2 deg of recovery
+  for (int i = 0; i < 3; ++i) {
+    const auto ra = arrival_update(p12, a, pitches[i], kStanding, 3.0 + i, true);
+    const auto rb = arrival_update(p16, b, pitches[i], kStanding, 3.0 + i, true);
+    if (i == 2) {
+      EXPECT_EQ(ra, ArrivalReason::relative);
+      EXPECT_EQ(rb, ArrivalReason::none);
+    }
+  }
+}
+
+TEST(StairArrival, AbsoluteRuleAndFourFootGateOptions) {
+  StairParams abs;
+  abs.arrival_rule = ArrivalRule::absolute;
+  abs.absolute_arrival_pitch_deg = -6.0;
+  StairState s;
+  // The absolute rule ignores the climb history: on the floor after 2 s it fires (its weakness).
+  EXPECT_EQ(arrival_update(abs, s, 0.0, kStanding, 2.5, true), ArrivalReason::absolute);
+
+  StairParams gate;
+  gate.four_foot_gate = true;
+  gate.four_foot_gate_s = 0.3;
+  StairState g;
+  arrival_update(gate, g, -28.0, kStanding, 3.0, true);
+  const std::array<float, 4> one_up{30, 30, 30, 5};
+  EXPECT_EQ(arrival_update(gate, g, -10.0, one_up, 4.0, true), ArrivalReason::none);
+  EXPECT_EQ(arrival_update(gate, g, -10.0, kStanding, 4.1, true), ArrivalReason::none);  // dwell just began
+  EXPECT_EQ(arrival_update(gate, g, -10.0, kStanding, 4.45, true), ArrivalReason::relative);
+}
+
+TEST(StairTraversal, ClimbSettleCadenceAlternatesBurstsAndStops) {
+  StairRun r;
+  r.feed(6.0, 20.0, [](double) { return 0.0; });
+  // 1.0 s bursts at 0.3 m/s separated by 2.0 s stops: 2 bursts in 6 s -> 0.6 m.
+  EXPECT_NEAR(r.x, 0.6, 0.02);
+  EXPECT_EQ(r.s.phase, StairPhase::UP);
+}
+
+TEST(StairTraversal, FullSequenceFromArrivalToExit) {
+  StairRun r;
+  r.p.summit_turn_deg = -90.0;
+  // Deep climb then level: arrival during a stop; SUMMIT_STOP, SHIFT (already level), TURN, DOWN.
+  r.feed(12.0, 20.0, [](double t) { return t < 4.0 ? -28.0 : 0.0; });
+  ASSERT_NE(r.s.arrival, ArrivalReason::none);
+  EXPECT_EQ(r.s.arrival, ArrivalReason::relative);
+  EXPECT_EQ(r.s.phase, StairPhase::SUMMIT_TURN);  // yaw input never changes: still turning
+  EXPECT_EQ(r.last.command.kind, SportCommandKind::move);
+  EXPECT_DOUBLE_EQ(r.last.command.vx_mps, r.p.yaw_forward_mps);  // vx = 0.02 during the yaw
+  EXPECT_LT(r.last.command.vyaw_rps, 0.0);                       // turning right
+  std::vector<std::string> phases;
+  for (const auto& e : r.events)
+    if (e.kind == "sub_transition") phases.push_back(e.detail.substr(0, e.detail.find(':')));
+  const std::vector<std::string> expected{"UP -> SUMMIT_STOP", "SUMMIT_STOP -> SUMMIT_SHIFT", "SUMMIT_SHIFT -> SUMMIT_TURN"};
+  EXPECT_EQ(phases, expected);
+}
+
+TEST(StairTraversal, WatchdogForcesTheTransitionAndIsLogged) {
+  StairRun r;
+  r.feed(19.0, 15.0, [](double) { return -5.0; });  // never a deep climb
+  EXPECT_EQ(r.s.arrival, ArrivalReason::watchdog);
+  EXPECT_NEAR(r.s.arrival_t_s, 18.0, 0.1);
+  bool logged = false;
+  for (const auto& e : r.events) logged = logged || e.kind == "watchdog";
+  EXPECT_TRUE(logged);
+}
+
+TEST(StairTraversal, StuckGuardRaisesTheClimbVelocity) {
+  StairParams p;
+  p.cadence = Cadence::continuous;
+  StairState s;
+  StairOutput out;
+  // Odometry frozen: no displacement while climbing for more than 1.2 s.
+  for (int i = 0; i < 40; ++i) out = stair_step(p, s, at(0.0, 0.0), i / 20.0);
+  EXPECT_TRUE(s.stuck);
+  EXPECT_DOUBLE_EQ(out.command.vx_mps, p.stuck_speed_mps);
+}
+
+}  // namespace
+}  // namespace s2d::nav
