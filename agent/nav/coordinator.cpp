@@ -109,7 +109,9 @@ CoordinatorOutput coordinator_step(const NavParams& p, const std::vector<RouteSt
         out.command = stop();
         break;
       }
-      const LineFollowOutput lf = line_follow_step(p.line_follow, s.line, in.line, in.t_s);
+      const LineFollowOutput lf = line_follow_step(
+          p.line_follow, s.line, in.line,
+          LineFollowMotion{imu_yaw_rad(nin), r.odom_position_m[0], r.odom_position_m[1]}, in.t_s);
       out.events.insert(out.events.end(), lf.events.begin(), lf.events.end());
       out.command = {SportCommandKind::move, lf.vx_mps, 0.0, lf.vyaw_rps};
       if (lf.mode == LineFollowMode::waiting || lf.mode == LineFollowMode::lost) out.command = stop();

@@ -78,6 +78,20 @@ CorridorOutput corridor_step(const CorridorParams& p, double corridor_threshold_
   switch (s.phase) {
     case CorridorPhase::APPROACH:
       out.command = walk(p, s, in);
+      if (!s.turned && p.maneuver == CorridorManeuver::split) {
+        // The corner's opening shows on one lateral beam: shift towards it, measured from the outer wall.
+        const bool open_right = r.range_right_m > corridor_threshold_m && r.range_left_m < corridor_threshold_m;
+        const bool open_left = r.range_left_m > corridor_threshold_m && r.range_right_m < corridor_threshold_m;
+        if (open_right || open_left) {
+          const double outer = open_right ? r.range_left_m : r.range_right_m;
+          const double want = s.outer_range_at_opening_m < 0 ? (s.outer_range_at_opening_m = outer) + p.corner_offset_m
+                                                             : s.outer_range_at_opening_m + p.corner_offset_m;
+          const double side = open_right ? -1.0 : 1.0;  // +vy = left
+          const double err = want - outer;
+          out.command.vy_mps = err > 0.005 ? side * p.strafe_speed_mps : 0.0;
+          out.command.vyaw_rps = std::clamp(1.5 * (s.heading_sp_rad - imu_yaw_rad(in)), -0.6, 0.6);
+        }
+      }
       if (!s.turned && r.range_front_m < p.corner_trigger_m) {
         s.turn_sign = r.range_left_m > r.range_right_m ? 1 : -1;
         const auto next = p.maneuver == CorridorManeuver::split ? CorridorPhase::YAW1 : CorridorPhase::INPLACE_YAW;
@@ -113,8 +127,11 @@ CorridorOutput corridor_step(const CorridorParams& p, double corridor_threshold_
     case CorridorPhase::EXIT_WALK: {
       out.command = walk(p, s, in);
       if (in.fresh_ranges) {
+        // Right after the turn one beam still looks down the leg just left; the exit is the
+        // signature disappearing after it has been seen again in the new leg.
         const bool signature = r.range_left_m < corridor_threshold_m && r.range_right_m < corridor_threshold_m;
-        s.clear_readings = signature ? 0 : s.clear_readings + 1;
+        if (signature) s.walls_again = true;
+        s.clear_readings = signature || !s.walls_again ? 0 : s.clear_readings + 1;
         if (signature) s.min_lateral_range_m = std::min({s.min_lateral_range_m, double(r.range_left_m), double(r.range_right_m)});
       }
       if (s.clear_readings >= p.exit_clear_readings)

@@ -27,6 +27,8 @@ struct CorridorState {
   double phase_odom_x_m = 0.0, phase_odom_y_m = 0.0;
   int turn_sign = 0;               // +1 left, -1 right (from the ranges at the corner)
   int clear_readings = 0;          // consecutive range readings without the signature
+  double outer_range_at_opening_m = -1.0;  // outer wall range when the corner's opening appeared
+  bool walls_again = false;        // after the turn: the signature seen again in the new leg
   bool turned = false;             // the corner turn is done
   double min_lateral_range_m = 1e9;  // smallest left/right range seen in the corridor
 };

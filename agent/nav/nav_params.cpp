@@ -47,13 +47,15 @@ ReacquireParams parse_reacquire(const JsonObject& o) {
 }
 
 CorridorParams parse_corridor(const JsonObject& o) {
-  o.only_keys({"maneuver", "approach_speed_mps", "corner_trigger_m", "first_yaw_deg", "push_m", "push_speed_mps",
+  o.only_keys({"maneuver", "approach_speed_mps", "corner_trigger_m", "corner_offset_m", "strafe_speed_mps", "first_yaw_deg", "push_m", "push_speed_mps",
                "second_yaw_deg", "yaw_rate_rps", "yaw_forward_mps", "inplace_yaw_deg", "exit_clear_readings",
                "timeout_s"});
   CorridorParams c;
   c.maneuver = o.one_of("maneuver", {"split", "inplace"}) == "split" ? CorridorManeuver::split : CorridorManeuver::inplace;
   c.approach_speed_mps = o.number("approach_speed_mps", 0.01, kVxMax);
   c.corner_trigger_m = o.number("corner_trigger_m", 0.05, 5.0);
+  c.corner_offset_m = o.number("corner_offset_m", 0.0, 0.5);
+  c.strafe_speed_mps = o.number("strafe_speed_mps", 0.01, SportLimits::vy_max_mps);
   c.first_yaw_deg = o.number("first_yaw_deg", 1.0, 180.0);
   c.push_m = o.number("push_m", 0.0, 2.0);
   c.push_speed_mps = o.number("push_speed_mps", 0.01, kVxMax);

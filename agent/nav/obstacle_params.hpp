@@ -39,6 +39,8 @@ struct CorridorParams {
   CorridorManeuver maneuver = CorridorManeuver::split;
   double approach_speed_mps = 0.20;   // walking in the corridor
   double corner_trigger_m = 0.42;     // front range below this at the corner: start the turn
+  double corner_offset_m = 0.07;      // shift this far towards the inside of the corner before turning
+  double strafe_speed_mps = 0.12;     // lateral speed of that shift
   double first_yaw_deg = 45.0;        // Table 2
   double push_m = 0.10;               // Table 2
   double push_speed_mps = 0.10;

@@ -24,7 +24,7 @@ std::array<double, 4> stance_loads(const SimModel& m, const SimState& s) {
     return f;
   }
   // Rows: sum f = W; sum f x = 0; sum f y = 0 (body frame about the origin).
-  double A[3][4];
+  double A[3][4] = {};
   for (int k = 0; k < n; ++k) {
     const Vec2 b = world_to_body(s.pose, s.feet[idx[k]].position_m);
     A[0][k] = 1.0;

@@ -1,8 +1,13 @@
 // The line pipeline on rendered camera frames of the shipped course: offsets and slopes against the
-// camera geometry, exposure changes, the empty floor, the gap and the baffle.
+// camera geometry, exposure changes, the empty floor, the gap and the baffle, and the corners (side and
+// distance against the course geometry; the floor model against the camera's).
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <vector>
 
@@ -235,28 +240,137 @@ TEST(LineDetect, TheGapIsBridged) {
   EXPECT_GT(gap_on_sampled_row, 2);  // ...and the line was still found
 }
 
-TEST(LineDetect, CornersSteerIntoTheTurn) {
-  const Track& t = *e2e_course().track;
-  // Heading changes: point i joins segment i-1 -> i; cross > 0 is a left turn.
-  int lefts = 0, rights = 0;
-  for (std::size_t i = 1; i + 1 < t.points_m.size(); ++i) {
-    const double seg_in = t.arclength_m[i] - t.arclength_m[i - 1];
-    if (seg_in < 0.7) continue;  // the robot must stand on the incoming straight
-    const Vec2 in = t.points_m[i] - t.points_m[i - 1], out = t.points_m[i + 1] - t.points_m[i];
-    const bool left = cross(in, out) > 0;
-    SCOPED_TRACE(i);
-    const LineMeasurement r = detect_at(pose_on_tape(t.arclength_m[i] - 0.65, 0.0, 0.0), 400 + i);
-    ASSERT_TRUE(r.valid) << to_string(r.status);
-    if (left) {
-      EXPECT_GT(r.offset, 0.1);
-      ++lefts;
-    } else {
-      EXPECT_LT(r.offset, -0.1);
-      ++rights;
+// The pipeline's floor model calibrated for the camera and the body height the test renders at.
+LinePipelineParams calibrated(double body_height_m = testing::kBodyHeight_m) {
+  const CameraModel m = default_camera();
+  LinePipelineParams lp;
+  lp.camera_height_m = body_height_m + m.position_m[2];
+  lp.camera_ahead_m = m.position_m[0];
+  lp.camera_pitch_down_deg = m.pitch_down_deg;
+  lp.camera_hfov_deg = m.hfov_deg;
+  return lp;
+}
+
+bool turns_left(const Track& t, std::size_t i) {  // heading change at point i
+  return cross(t.points_m[i] - t.points_m[i - 1], t.points_m[i + 1] - t.points_m[i]) > 0;
+}
+
+TEST(LineDetect, TheFloorModelMatchesTheCameraGeometry) {
+  const CameraModel m = default_camera();
+  const LinePipelineParams lp = calibrated();
+  const BodyPose level{0.0, 0.0, testing::kBodyHeight_m, 0.0, 0.0, 0.0};  // world = body frame
+  const auto [first, last] = line_roi_rows(m.height_px, lp);
+  int checked = 0;
+  for (int v = first; v < last; v += 37)
+    for (int u = 0; u < m.width_px; u += 91) {
+      const auto truth = image_to_floor(m, level, {static_cast<double>(u), static_cast<double>(v)});
+      ASSERT_TRUE(truth.has_value());
+      double x = 0, y = 0;
+      ASSERT_TRUE(line_floor_point(lp, m.width_px, m.height_px, u, v, x, y));
+      EXPECT_NEAR(x, truth->x, 1e-3) << u << "," << v;
+      EXPECT_NEAR(y, truth->y, 1e-3) << u << "," << v;
+      ++checked;
     }
+  EXPECT_GT(checked, 20);
+  double x = 0, y = 0;
+  EXPECT_FALSE(line_floor_point(lp, m.width_px, m.height_px, 320, -300, x, y));  // above the horizon
+}
+
+TEST(LineDetect, ShippedCalibrationMatchesTheRobot) {
+  // params.json's floor model is the camera of robot.json on a body at its standing height.
+  std::ifstream pf(std::string(S2D_ASSETS_DIR) + "/params.json"),
+      rf(std::string(S2D_ASSETS_DIR) + "/robot.json");
+  const auto params = nlohmann::json::parse(pf), robot = nlohmann::json::parse(rf);
+  const LinePipelineParams lp =
+      parse_line_pipeline_params(JsonObject(params["line_pipeline"], "params.json", "line_pipeline"));
+  const auto& cam = robot["camera"];
+  EXPECT_NEAR(lp.camera_height_m,
+              robot["body"]["standing_height_m"].get<double>() + cam["position_m"][2].get<double>(), 1e-9);
+  EXPECT_NEAR(lp.camera_ahead_m, cam["position_m"][0].get<double>(), 1e-9);
+  EXPECT_NEAR(lp.camera_pitch_down_deg, cam["pitch_down_deg"].get<double>(), 1e-9);
+  EXPECT_NEAR(lp.camera_hfov_deg, cam["hfov_deg"].get<double>(), 1e-9);
+  EXPECT_NEAR(cam["position_m"][1].get<double>(), 0.0, 1e-9);  // the model puts it on the centre line
+}
+
+TEST(LineDetect, TheLineOnTheFloorGivesLateralPlaceAndHeading) {
+  const LinePipelineParams lp = calibrated();
+  std::uint64_t seed = 500;
+  for (double lateral : {-0.08, 0.0, 0.06})
+    for (double heading_deg : {-8.0, 0.0, 5.0}) {
+      SCOPED_TRACE(fmt::format("lateral {} heading {}", lateral, heading_deg));
+      const LineMeasurement r =
+          detect_at(pose_on_tape(kStraight_s, lateral, deg_to_rad(heading_deg)), ++seed, lp);
+      ASSERT_TRUE(r.valid);
+      EXPECT_FALSE(r.corner);
+      // Turned left of the tape by h, the tape runs off to the right by h.
+      EXPECT_NEAR(rad_to_deg(r.heading_rad), -heading_deg, 1.0);
+      EXPECT_NEAR(r.lateral_m, lateral, 0.01);
+      EXPECT_GT(r.stem_length_m, 0.25);
+    }
+}
+
+TEST(LineDetect, CornersAreReportedWithTheirSideAndDistance) {
+  const Track& t = *e2e_course().track;
+  const LinePipelineParams lp = calibrated();
+  int lefts = 0, rights = 0;
+  std::uint64_t seed = 400;
+  for (std::size_t i = 1; i + 1 < t.points_m.size(); ++i) {
+    if (t.arclength_m[i] - t.arclength_m[i - 1] < 0.9) continue;  // the robot stands on the incoming straight
+    const int side = turns_left(t, i) ? 1 : -1;
+    (side > 0 ? lefts : rights)++;
+    for (double ahead : {0.55, 0.65, 0.75}) {
+      SCOPED_TRACE(fmt::format("corner {} at {} m", i, ahead));
+      const LineMeasurement r = detect_at(pose_on_tape(t.arclength_m[i] - ahead, 0.0, 0.0), ++seed, lp);
+      ASSERT_TRUE(r.corner);
+      EXPECT_EQ(r.corner_side, side);
+      EXPECT_NEAR(r.corner_ahead_m, ahead, 0.02);
+      EXPECT_NEAR(r.corner_lateral_m, 0.0, 0.02);
+      // The stem below the corner is the line: not pulled into the turn.
+      if (r.valid) {
+        EXPECT_NEAR(r.offset, 0.0, 0.03);
+      }
+    }
+    // Off the tape's centre and turned, the corner is still where the geometry puts it.
+    const BodyPose skewed = pose_on_tape(t.arclength_m[i] - 0.7, 0.05, deg_to_rad(5.0));
+    const LineMeasurement r = detect_at(skewed, ++seed, lp);
+    const Vec2 corner_body = world_to_body({{skewed.x_m, skewed.y_m}, skewed.yaw_rad}, t.points_m[i]);
+    ASSERT_TRUE(r.corner) << i;
+    EXPECT_EQ(r.corner_side, side);
+    EXPECT_NEAR(r.corner_ahead_m, corner_body.x, 0.03);
+    EXPECT_NEAR(r.corner_lateral_m, corner_body.y, 0.03);
+    // Beyond the ROI's far edge (0.8 m) the corner is not yet in view.
+    EXPECT_FALSE(detect_at(pose_on_tape(t.arclength_m[i] - 0.95, 0.0, 0.0), ++seed, lp).corner) << i;
   }
   EXPECT_GT(lefts, 0);
   EXPECT_GT(rights, 0);
+}
+
+// Standing on a corner of the zigzag facing its short next leg (0.54 m, all of it under the camera's
+// blind zone), the corner at its far end is in view: what lets the follower take the U-turns.
+TEST(LineDetect, AfterTurningOntoAShortLegTheNextCornerIsInView) {
+  const Track& t = *e2e_course().track;
+  const LinePipelineParams lp = calibrated();
+  int checked = 0;
+  std::uint64_t seed = 600;
+  for (std::size_t i = 1; i + 2 < t.points_m.size(); ++i) {
+    const double leg = t.arclength_m[i + 1] - t.arclength_m[i];
+    if (leg > 0.7) continue;
+    const int side = turns_left(t, i + 1) ? 1 : -1;
+    for (const auto& [along, turned_deg] :
+         {std::pair{0.0, 0.0}, {0.04, -5.0}, {0.04, 5.0}, {0.0, 10.0 * side}}) {
+      SCOPED_TRACE(fmt::format("corner {} at {} m, turned {}", i + 1, along, turned_deg));
+      const BodyPose p = pose_on_tape(t.arclength_m[i] + 0.001 + along, 0.0, deg_to_rad(turned_deg));
+      const LineMeasurement r = detect_at(p, ++seed, lp);
+      EXPECT_FALSE(r.valid);  // no stem: the leg itself is out of view
+      ASSERT_TRUE(r.corner);
+      EXPECT_EQ(r.corner_side, side);
+      const Vec2 corner_body = world_to_body({{p.x_m, p.y_m}, p.yaw_rad}, t.points_m[i + 1]);
+      // A sideways run slanted by the robot's turn spreads over more rows: a coarser distance.
+      EXPECT_NEAR(r.corner_ahead_m, corner_body.x, turned_deg == 0.0 ? 0.02 : 0.04);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 8);
 }
 
 TEST(LineDetect, SampledRowsAloneGiveTheSameMeasurement) {
@@ -302,7 +416,8 @@ TEST(LineDetect, RejectsImagesOfTheWrongType) {
 nlohmann::json pipeline_json() {
   return nlohmann::json::parse(R"({"roi_top_fraction": 0.5, "sample_rows": 24, "lookahead_fraction": 0.3,
     "dark_ratio": 0.5, "min_contrast_gray": 50, "min_run_px": 4, "max_run_fraction": 0.8, "min_rows": 6,
-    "max_gap_rows": 4})");
+    "max_gap_rows": 4, "tape_width_m": 0.1, "sideways_width_ratio": 2.0, "min_corner_rows": 2,
+    "camera_height_m": 0.37, "camera_ahead_m": 0.3, "camera_pitch_down_deg": 35, "camera_hfov_deg": 70})");
 }
 
 std::string pipeline_error(const nlohmann::json& j) {
@@ -319,15 +434,33 @@ TEST(LinePipelineParams, ParsedAndValidatedNamingTheField) {
       parse_line_pipeline_params(JsonObject(pipeline_json(), "params.json", "line.pipeline"));
   EXPECT_EQ(p.sample_rows, 24);
   EXPECT_DOUBLE_EQ(p.dark_ratio, 0.5);
-  const std::pair<const char*, nlohmann::json> bad[] = {
-      {"roi_top_fraction", 1.0}, {"sample_rows", 1},          {"dark_ratio", 0.0}, {"min_contrast_gray", 300},
-      {"max_run_fraction", 0.0}, {"lookahead_fraction", 1.5}, {"min_rows", 30},    {"max_gap_rows", -1}};
+  const std::pair<const char*, nlohmann::json> bad[] = {{"roi_top_fraction", 1.0},
+                                                        {"sample_rows", 1},
+                                                        {"dark_ratio", 0.0},
+                                                        {"min_contrast_gray", 300},
+                                                        {"max_run_fraction", 0.0},
+                                                        {"lookahead_fraction", 1.5},
+                                                        {"min_rows", 30},
+                                                        {"max_gap_rows", -1},
+                                                        {"tape_width_m", 0.0},
+                                                        {"sideways_width_ratio", 1.0},
+                                                        {"min_corner_rows", 25},
+                                                        {"camera_height_m", -0.1},
+                                                        {"camera_pitch_down_deg", 90.0},
+                                                        {"camera_hfov_deg", 180.0},
+                                                        {"camera_ahead_m", "far"}};
   for (const auto& [key, value] : bad) {
     SCOPED_TRACE(key);
     auto j = pipeline_json();
     j[key] = value;
     EXPECT_NE(pipeline_error(j).find(std::string("line.pipeline.") + key), std::string::npos)
         << pipeline_error(j);
+  }
+  const nlohmann::json all = pipeline_json();
+  for (const auto& [key, _] : all.items()) {
+    auto missing = pipeline_json();
+    missing.erase(key);
+    EXPECT_NE(pipeline_error(missing).find("missing"), std::string::npos) << key;
   }
   auto j = pipeline_json();
   j.erase("min_run_px");

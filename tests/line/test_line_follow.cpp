@@ -35,6 +35,9 @@ LineMeasurement unseen() {
   return m;
 }
 
+// A robot standing still (the controller's own motion inputs do not change).
+const LineFollowMotion kStill{};
+
 LineFollowParams params() {
   LineFollowParams p;
   p.forward_speed_mps = 0.4;
@@ -62,7 +65,7 @@ TEST(LineFollow, SteersTowardTheTapeAtConstantSpeed) {
     SCOPED_TRACE(offset);
     LineFollowState s;
     const LineMeasurement m = seen(offset, 0.0);
-    const LineFollowOutput out = line_follow_step(p, s, &m, 0.0);
+    const LineFollowOutput out = line_follow_step(p, s, &m, kStill, 0.0);
     EXPECT_EQ(out.mode, LineFollowMode::tracking);
     EXPECT_TRUE(out.fresh);
     EXPECT_DOUBLE_EQ(out.vx_mps, p.forward_speed_mps);
@@ -77,44 +80,51 @@ TEST(LineFollow, DerivativeActsOnTheOffsetRateBetweenValidFrames) {
   const LineFollowParams p = params();
   LineFollowState s;
   LineMeasurement m = seen(0.1, 0.0);
-  line_follow_step(p, s, &m, 1.0);
+  line_follow_step(p, s, &m, kStill, 1.0);
   m = seen(0.2, 0.0);
-  line_follow_step(p, s, nullptr, 1.05);  // no frame in between: no effect on the rate
-  const LineFollowOutput out = line_follow_step(p, s, &m, 1.1);
+  line_follow_step(p, s, nullptr, kStill, 1.05);  // no frame in between: no effect on the rate
+  const LineFollowOutput out = line_follow_step(p, s, &m, kStill, 1.1);
   const double rate = (0.2 - 0.1) / 0.1;
   EXPECT_NEAR(s.last_offset_rate_ps, rate, 1e-9);
   EXPECT_NEAR(out.vyaw_rps, p.kp_rps * 0.2 + p.kd_rad * rate, 1e-9);
   // The tape drifting right (offset falling) damps a left turn.
   m = seen(0.15, 0.0);
-  EXPECT_LT(line_follow_step(p, s, &m, 1.2).vyaw_rps, p.kp_rps * 0.15);
+  EXPECT_LT(line_follow_step(p, s, &m, kStill, 1.2).vyaw_rps, p.kp_rps * 0.15);
   // The slope term, when given a gain, adds its own share.
   m = seen(0.15, 0.4);
   LineFollowState fresh_state;
-  EXPECT_NEAR(line_follow_step(p, fresh_state, &m, 0.0).vyaw_rps, p.kp_rps * 0.15 + p.k_slope_rps * 0.4,
-              1e-12);
+  EXPECT_NEAR(line_follow_step(p, fresh_state, &m, kStill, 0.0).vyaw_rps,
+              p.kp_rps * 0.15 + p.k_slope_rps * 0.4, 1e-12);
 }
 
 TEST(LineFollow, WaitsForAFirstLineAndHoldsBetweenFrames) {
   const LineFollowParams p = params();
   LineFollowState s;
   const LineMeasurement none = unseen();
-  LineFollowOutput out = line_follow_step(p, s, &none, 0.0);
+  LineFollowOutput out = line_follow_step(p, s, &none, kStill, 0.0);
   EXPECT_EQ(out.mode, LineFollowMode::waiting);
   EXPECT_EQ(out.vx_mps, 0.0);
   EXPECT_TRUE(out.events.empty());  // never seen is not lost
   const LineMeasurement m = seen(0.2, 0.0);
-  line_follow_step(p, s, &m, 0.1);
+  line_follow_step(p, s, &m, kStill, 0.1);
   // No new frame for a while (camera at 15 Hz, loop at 100 Hz): the command holds, nothing is lost.
   for (double t = 0.11; t < 0.16; t += 0.01) {
-    out = line_follow_step(p, s, nullptr, t);
+    out = line_follow_step(p, s, nullptr, kStill, t);
     EXPECT_EQ(out.mode, LineFollowMode::tracking);
     EXPECT_FALSE(out.fresh);
     EXPECT_NEAR(out.vyaw_rps, 0.2 * p.kp_rps, 1e-12);  // a single frame: no rate term
     EXPECT_TRUE(out.events.empty());
   }
   // Even far past the timeout: a missing frame is not a missing line.
-  out = line_follow_step(p, s, nullptr, 5.0);
+  out = line_follow_step(p, s, nullptr, kStill, 5.0);
   EXPECT_EQ(out.mode, LineFollowMode::tracking);
+}
+
+// An ideal robot: it turns and walks exactly as commanded (IMU yaw and odometry follow the command).
+void move(LineFollowMotion& robot, const LineFollowOutput& out, double dt) {
+  robot.yaw_rad += out.vyaw_rps * dt;
+  robot.odom_x_m += out.vx_mps * std::cos(robot.yaw_rad) * dt;
+  robot.odom_y_m += out.vx_mps * std::sin(robot.yaw_rad) * dt;
 }
 
 // Drives the controller with a 100 Hz loop and a 15 Hz camera; frames in [lost_from, lost_to) see no line.
@@ -130,6 +140,7 @@ struct DropoutRun {
 DropoutRun drive(const LineFollowParams& p, double lost_from, double lost_to, double until,
                  double offset = 0.2) {
   DropoutRun r;
+  LineFollowMotion robot;
   const double frame_period = 1.0 / 15.0;
   int next_frame = 0;
   for (int i = 0; i * 0.01 <= until + 1e-9; ++i) {
@@ -143,7 +154,8 @@ DropoutRun drive(const LineFollowParams& p, double lost_from, double lost_to, do
       if (in_dropout && r.first_unseen_frame_t < 0) r.first_unseen_frame_t = t;
       if (!in_dropout && ft >= lost_to && r.first_seen_again_t < 0) r.first_seen_again_t = t;
     }
-    LineFollowOutput out = line_follow_step(p, r.state, frame ? &*frame : nullptr, t);
+    LineFollowOutput out = line_follow_step(p, r.state, frame ? &*frame : nullptr, robot, t);
+    move(robot, out, 0.01);
     r.events.insert(r.events.end(), out.events.begin(), out.events.end());
     r.outputs.push_back(out);
     r.times.push_back(t);
@@ -196,8 +208,8 @@ TEST(LineFollow, ExtrapolationTurnsTheCarriedLineWithTheRobot) {
   const DropoutRun hold = drive(p, 1.0, 1.4, 1.3);
   EXPECT_NEAR(hold.outputs.back().vyaw_rps, p.kp_rps * 0.2 + p.k_slope_rps * 0.05, 1e-12);  // pure hold
 
-  // With the gain, the carried offset moves by gain x the yaw the robot commanded since the last valid
-  // frame: integrate the commands the run actually issued.
+  // With the gain, the carried offset moves by gain x the yaw the robot turned since the last valid
+  // frame (its IMU; the ideal robot turns as commanded): integrate the commands the run issued.
   p = params();
   const DropoutRun turn = drive(p, 1.0, 1.4, 1.3);
   double last_valid_t = 0, yaw = 0;
@@ -241,18 +253,18 @@ TEST(LineFollow, LowConfidenceCountsAsNoLineAndLatenciesKeepTheirMaximum) {
   const LineFollowParams p = params();
   LineFollowState s;
   LineMeasurement m = seen(0.1, 0.0);
-  line_follow_step(p, s, &m, 0.0);
+  line_follow_step(p, s, &m, kStill, 0.0);
   m.confidence = 0.1;
-  LineFollowOutput out = line_follow_step(p, s, &m, 0.1);
+  LineFollowOutput out = line_follow_step(p, s, &m, kStill, 0.1);
   EXPECT_EQ(out.mode, LineFollowMode::extrapolating);
   ASSERT_EQ(out.events.size(), 1u);
   EXPECT_NE(out.events[0].detail.find("confidence"), std::string::npos);
   m.confidence = 0.9;
-  line_follow_step(p, s, &m, 0.5);  // 0.4 s
+  line_follow_step(p, s, &m, kStill, 0.5);  // 0.4 s
   m.valid = false;
-  line_follow_step(p, s, &m, 1.0);
+  line_follow_step(p, s, &m, kStill, 1.0);
   m.valid = true;
-  line_follow_step(p, s, &m, 1.2);  // 0.2 s
+  line_follow_step(p, s, &m, kStill, 1.2);  // 0.2 s
   EXPECT_NEAR(s.last_recovery_latency_s, 0.2, 1e-9);
   EXPECT_NEAR(s.max_recovery_latency_s, 0.4, 1e-9);
   EXPECT_EQ(s.recoveries, 2);
@@ -262,7 +274,9 @@ TEST(LineFollow, LowConfidenceCountsAsNoLineAndLatenciesKeepTheirMaximum) {
 nlohmann::json follow_json() {
   return nlohmann::json::parse(R"({"forward_speed_mps": 0.375, "kp_rps": 1.2, "kd_rad": 0.15,
     "k_slope_rps": 0.0, "max_yaw_rate_rps": 1.5, "lost_line_timeout_s": 1.0, "min_confidence": 0.2,
-    "dropout_yaw_gain_per_rad": 1.43})");
+    "dropout_yaw_gain_per_rad": 1.43, "corner_angle_deg": 90, "corner_turn_in_m": 0.17,
+    "corner_speed_mps": 0.05, "corner_yaw_rate_rps": 2.0, "heading_gain_rps_per_rad": 4.0,
+    "corner_done_deg": 5.0, "corner_match_m": 0.25, "corner_timeout_s": 5.0})");
 }
 
 std::string follow_error(const nlohmann::json& j) {
@@ -279,10 +293,22 @@ TEST(LineFollowParams, ParsedAndValidatedNamingTheField) {
       parse_line_follow_params(JsonObject(follow_json(), "params.json", "line.follow"));
   EXPECT_DOUBLE_EQ(p.forward_speed_mps, 0.375);
   EXPECT_DOUBLE_EQ(p.max_yaw_rate_rps, 1.5);
-  const std::pair<const char*, nlohmann::json> bad[] = {
-      {"forward_speed_mps", 4.0}, {"forward_speed_mps", -0.1},       {"max_yaw_rate_rps", 4.5},
-      {"kp_rps", -1.0},           {"lost_line_timeout_s", -1.0},     {"min_confidence", 1.5},
-      {"kd_rad", "high"},         {"dropout_yaw_gain_per_rad", -1.0}};
+  const std::pair<const char*, nlohmann::json> bad[] = {{"forward_speed_mps", 4.0},
+                                                        {"forward_speed_mps", -0.1},
+                                                        {"max_yaw_rate_rps", 4.5},
+                                                        {"kp_rps", -1.0},
+                                                        {"lost_line_timeout_s", -1.0},
+                                                        {"min_confidence", 1.5},
+                                                        {"kd_rad", "high"},
+                                                        {"dropout_yaw_gain_per_rad", -1.0},
+                                                        {"corner_speed_mps", 0.01},
+                                                        {"corner_yaw_rate_rps", 5.0},
+                                                        {"corner_angle_deg", 0.0},
+                                                        {"corner_turn_in_m", 1.0},
+                                                        {"heading_gain_rps_per_rad", 0.0},
+                                                        {"corner_done_deg", 60.0},
+                                                        {"corner_match_m", 0.0},
+                                                        {"corner_timeout_s", 0.1}};
   for (const auto& [key, value] : bad) {
     SCOPED_TRACE(key);
     auto j = follow_json();

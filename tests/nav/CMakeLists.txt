@@ -1,1 +1,7 @@
 s2d_add_test(test_nav SOURCES test_stair.cpp test_corridor.cpp test_coordinator.cpp test_params.cpp LIBS s2d_nav)
+if(S2D_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_nav bench_nav.cpp)
+  target_link_libraries(bench_nav PRIVATE s2d_nav benchmark::benchmark)
+  target_compile_definitions(bench_nav PRIVATE S2D_ASSETS_DIR="${S2D_ASSETS_DIR}")
+endif()

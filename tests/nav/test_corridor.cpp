@@ -58,9 +58,13 @@ TEST(Corridor, SplitManeuverTurnsTowardsTheOpenSideAndExits) {
   while (b.s.phase == CorridorPhase::YAW2 && guard++ < 600) b.tick(0.5, 0.3, 1.0);
   ASSERT_EQ(b.s.phase, CorridorPhase::EXIT_WALK);
   EXPECT_NEAR(b.r.imu_rpy_rad[2], -90.0 * 3.14159265 / 180.0, 0.08);
+  b.tick(1.5, 2.0, 0.27);
+  b.tick(1.5, 2.0, 0.27);
+  b.tick(1.5, 2.0, 0.27);
+  EXPECT_EQ(b.s.phase, CorridorPhase::EXIT_WALK);  // a beam still looks down the old leg: not an exit
   b.tick(1.5, 0.27, 0.27);
   b.tick(1.5, 0.27, 0.27);
-  EXPECT_EQ(b.s.phase, CorridorPhase::EXIT_WALK);  // still in the corridor
+  EXPECT_EQ(b.s.phase, CorridorPhase::EXIT_WALK);  // in the new leg
   b.tick(1.5, 0.9, 0.27);
   b.tick(1.5, 0.9, 0.27, false);  // not a new range reading: does not count
   EXPECT_EQ(b.s.phase, CorridorPhase::EXIT_WALK);

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "shared/math/vec2.hpp"
+
 namespace s2d {
 
 const char* to_string(LineStatus s) {
@@ -43,6 +45,118 @@ struct Run {
   int begin = 0;  // first dark column
   int end = 0;    // one past the last
 };
+
+// What a band row shows: the tape along the view (stem), the tape across it (sideways), or a narrow run
+// cut by the image's edge, whose true width is unknown.
+enum RowKind : std::uint8_t { kStem = 0, kSideways = 1, kCut = 2 };
+
+// The pinhole over a level floor: camera frame x right, y down, z along the optical axis, pitched
+// down by the calibration's angle at its height. Every image row sees the floor at one distance ahead.
+struct FloorModel {
+  double f_px, cx_px, cy_px, sin_pitch, cos_pitch, height_m, ahead_m;
+  FloorModel(const LinePipelineParams& p, int width_px, int height_px)
+      : f_px((width_px / 2.0) / std::tan(p.camera_hfov_deg * kPi / 360.0)),
+        cx_px((width_px - 1) / 2.0),
+        cy_px((height_px - 1) / 2.0),
+        sin_pitch(std::sin(p.camera_pitch_down_deg * kPi / 180.0)),
+        cos_pitch(std::cos(p.camera_pitch_down_deg * kPi / 180.0)),
+        height_m(p.camera_height_m),
+        ahead_m(p.camera_ahead_m) {}
+  // Length of the viewing ray of row v to the floor, per unit of its z component; <= 0 at or above
+  // the horizon.
+  double ray_scale(double v_px) const {
+    const double down = sin_pitch + (v_px - cy_px) / f_px * cos_pitch;
+    return down > 1e-9 ? height_m / down : -1.0;
+  }
+  double ahead_at(double v_px) const {  // body x of the floor seen by row v (valid rows only)
+    const double yc = (v_px - cy_px) / f_px;
+    return ahead_m + ray_scale(v_px) * (cos_pitch - yc * sin_pitch);
+  }
+  double lateral_at(double u_px, double v_px) const { return -ray_scale(v_px) * (u_px - cx_px) / f_px; }
+  double tape_px(double width_m, double v_px) const { return width_m * f_px / ray_scale(v_px); }
+};
+
+// The line u = a + b (v - v_mean) through the stem rows (at least two).
+struct Fit {
+  double v_mean = 0, u_mean = 0, slope = 0, residual = 0, width_mean = 0;
+};
+Fit fit_rows(const LineWorkspace& ws) {
+  Fit f;
+  const int count = static_cast<int>(ws.stem.size());
+  for (int i : ws.stem) {
+    f.v_mean += ws.row_v[i];
+    f.u_mean += ws.row_u[i];
+    f.width_mean += ws.row_width[i];
+  }
+  f.v_mean /= count;
+  f.u_mean /= count;
+  f.width_mean /= count;
+  double svv = 0, svu = 0;
+  for (int i : ws.stem) {
+    const double dv = ws.row_v[i] - f.v_mean;
+    svv += dv * dv;
+    svu += dv * (ws.row_u[i] - f.u_mean);
+  }
+  f.slope = svv > 0 ? svu / svv : 0.0;
+  double sse = 0;
+  for (int i : ws.stem) {
+    const double e = ws.row_u[i] - (f.u_mean + f.slope * (ws.row_v[i] - f.v_mean));
+    sse += e * e;
+  }
+  f.residual = std::sqrt(sse / count);
+  return f;
+}
+
+// The sideways rows [k0, k1] of the band, if they make a corner: its side, distance and lateral place.
+void measure_corner(const LinePipelineParams& p, const FloorModel& floor, const LineWorkspace& ws, int k0,
+                    int k1, int n, int first, int last, int w, LineMeasurement& m) {
+  const bool stem = !ws.stem.empty();  // all stem rows lie below the corner
+  // Side: which way the sideways run reaches beyond the stem (or, with no stem in view, which image
+  // edge it runs off, else which half it lies in).
+  int votes = 0;
+  for (int i = k0; i <= k1; ++i) {
+    if (ws.row_kind[i] != kSideways) continue;
+    ++m.corner_rows;
+    const double half = floor.tape_px(p.tape_width_m, ws.row_v[i]) / 2.0;
+    double ref;  // the stem's column at this row
+    if (stem) {
+      ref = ws.row_u[ws.stem.back()];
+    } else {
+      const bool left_edge = ws.row_begin[i] == 0, right_edge = ws.row_end[i] == w;
+      if (left_edge != right_edge) {
+        votes += left_edge ? 1 : -1;
+        continue;
+      }
+      ref = ws.row_u[i] > (w - 1) / 2.0 ? ws.row_begin[i] + half : ws.row_end[i] - half;
+    }
+    const double left = (ref - half) - ws.row_begin[i], right = ws.row_end[i] - (ref + half);
+    votes += left > right ? 1 : -1;
+  }
+  if (votes == 0) return;
+  m.corner_side = votes > 0 ? 1 : -1;
+  // Distance: the sideways run's near and far edges lie between its outermost rows and the sampled
+  // rows beyond them; the corner is midway (each edge is half a tape width from it).
+  auto sample_v = [&](int k) { return static_cast<double>(sample_row(first, last, n, k)); };
+  const int s0 = ws.row_k[k0], s1 = ws.row_k[k1];
+  const bool near_seen = s0 > 0, far_seen = s1 + 1 < n && floor.ray_scale(sample_v(s1 + 1)) > 0;
+  const double x_near = floor.ahead_at(near_seen ? (ws.row_v[k0] + sample_v(s0 - 1)) / 2.0 : sample_v(0));
+  const double x_far = far_seen ? floor.ahead_at((ws.row_v[k1] + sample_v(s1 + 1)) / 2.0) : 0.0;
+  if (near_seen && far_seen)
+    m.corner_ahead_m = (x_near + x_far) / 2.0;
+  else if (far_seen)
+    m.corner_ahead_m = x_far - p.tape_width_m / 2.0;
+  else
+    m.corner_ahead_m = x_near + p.tape_width_m / 2.0;
+  // Lateral place: the stem's centre line at the corner, or the end of the sideways run it comes from.
+  if (m.valid) {
+    m.corner_lateral_m = m.lateral_m + std::tan(m.heading_rad) * m.corner_ahead_m;
+  } else {
+    const double v = ws.row_v[k0], half = floor.tape_px(p.tape_width_m, v) / 2.0;
+    const double u = m.corner_side < 0 ? ws.row_begin[k0] + half : ws.row_end[k0] - half;
+    m.corner_lateral_m = floor.lateral_at(u, v);
+  }
+  m.corner = true;
+}
 
 }  // namespace
 
@@ -82,10 +196,14 @@ LineMeasurement detect_line(const cv::Mat& gray, const LinePipelineParams& p, Li
   // plausible dark run nearest the image centre; each later row the run overlapping the last accepted
   // one (most overlap wins). Rows with no such run are skipped, up to max_gap_rows in a row (the 3 cm
   // gap); after that the band has ended — at a corner, or at the end of the tape — and whatever dark lies
-  // beyond (the next leg of the course, seen across the floor) is not followed.
+  // beyond (the next leg of the course, seen across the floor) is not followed. A run spanning the whole
+  // row is the dark background off the floor, never tape.
   ws.row_v.clear();
   ws.row_u.clear();
   ws.row_width.clear();
+  ws.row_begin.clear();
+  ws.row_end.clear();
+  ws.row_k.clear();
   const int max_run = std::max(p.min_run_px, static_cast<int>(std::floor(p.max_run_fraction * w)));
   Run last_run;
   bool have_run = false;
@@ -102,7 +220,7 @@ LineMeasurement detect_line(const cv::Mat& gray, const LinePipelineParams& p, Li
       const int b = u;
       while (u < w && row[u] < threshold) ++u;
       const int width = u - b;
-      if (width < p.min_run_px || width > max_run) continue;
+      if (width < p.min_run_px || width > max_run || (b == 0 && u == w)) continue;
       double score;
       if (have_run) {
         score = std::min(u, last_run.end) - std::max(b, last_run.begin);  // overlap, px
@@ -122,51 +240,82 @@ LineMeasurement detect_line(const cv::Mat& gray, const LinePipelineParams& p, Li
       ws.row_v.push_back(v);
       ws.row_u.push_back((best.begin + best.end - 1) / 2.0);
       ws.row_width.push_back(best.end - best.begin);
+      ws.row_begin.push_back(best.begin);
+      ws.row_end.push_back(best.end);
+      ws.row_k.push_back(k);
     } else if (have_run && ++misses > p.max_gap_rows) {
       break;
     }
   }
-  m.rows_used = static_cast<int>(ws.row_v.size());
-  if (m.rows_used < std::max(p.min_rows, 2)) {
+  const int band = static_cast<int>(ws.row_v.size());
+
+  // Split the band: the stem (tape-wide runs) from the bottom up to the first sideways row, then the
+  // sideways rows (one stem-wide row among them is tolerated), then whatever follows. Only a band that
+  // ends at its sideways rows is a corner; a tape continuing beyond them is a crossing. A narrow run cut
+  // by the image's edge is neither: its true width is unknown (the slanted edge of a sideways leg running
+  // off the view looks like a stem there), so it is left out of both.
+  const FloorModel floor(p, w, gray.rows);
+  ws.row_kind.resize(band);
+  for (int i = 0; i < band; ++i) {
+    const bool wide = ws.row_width[i] > p.sideways_width_ratio * floor.tape_px(p.tape_width_m, ws.row_v[i]);
+    ws.row_kind[i] = wide ? kSideways : ws.row_begin[i] == 0 || ws.row_end[i] == w ? kCut : kStem;
+  }
+  auto kind = [&](int i) { return ws.row_kind[i]; };
+  int first_sideways = 0;
+  while (first_sideways < band && kind(first_sideways) != kSideways) ++first_sideways;
+  int k1 = first_sideways - 1, stem_inside = 0, beyond = 0, sideways_rows = 0;
+  bool block_open = true;
+  for (int i = first_sideways; i < band; ++i) {
+    const std::uint8_t k = kind(i);
+    if (block_open) {
+      if (k == kSideways) {
+        k1 = i;
+        ++sideways_rows;
+        stem_inside = 0;
+      } else if (k == kStem && ++stem_inside > 1) {
+        block_open = false;
+        beyond = stem_inside;
+      }
+    } else if (k == kStem) {
+      ++beyond;
+    }
+  }
+  const bool corner_rows = sideways_rows >= p.min_corner_rows && beyond < std::max(p.min_rows, 2);
+  ws.stem.clear();
+  for (int i = 0; i < (sideways_rows > 0 ? first_sideways : band); ++i)
+    if (kind(i) == kStem) ws.stem.push_back(i);
+  m.rows_used = static_cast<int>(ws.stem.size());
+
+  if (m.rows_used >= std::max(p.min_rows, 2)) {
+    const Fit f = fit_rows(ws);
+    m.residual_px = f.residual;
+    m.mean_run_width_px = f.width_mean;
+    m.lookahead_v_px = first + p.lookahead_fraction * (last - 1 - first);
+    m.lookahead_u_px = f.u_mean + f.slope * (m.lookahead_v_px - f.v_mean);
+    const double half_width = w / 2.0;
+    m.offset = std::clamp(-(m.lookahead_u_px - (w - 1) / 2.0) / half_width, -1.0, 1.0);
+    m.slope = f.slope;  // u grows downward-right, so du/dv > 0 means the tape lies further left higher up
+    // A straight tape leaves residuals well under its own width; a corner or clutter does not.
+    const double straightness = std::clamp(1.0 - m.residual_px / std::max(f.width_mean, 1.0), 0.0, 1.0);
+    m.confidence = (static_cast<double>(m.rows_used) / n) * straightness;
+    // The same line on the floor: its lowest and highest stem points.
+    const double v0 = ws.row_v[ws.stem.front()], v1 = ws.row_v[ws.stem.back()];
+    const double u0 = f.u_mean + f.slope * (v0 - f.v_mean), u1 = f.u_mean + f.slope * (v1 - f.v_mean);
+    const double x0 = floor.ahead_at(v0), y0 = floor.lateral_at(u0, v0);
+    const double x1 = floor.ahead_at(v1), y1 = floor.lateral_at(u1, v1);
+    if (x1 - x0 > 1e-6) {
+      const double b = (y1 - y0) / (x1 - x0);
+      m.heading_rad = std::atan(b);
+      m.lateral_m = y0 - b * x0;
+      m.stem_length_m = x1 - x0;
+    }
+    m.stem_far_m = x1;
+    m.valid = true;
+    m.status = LineStatus::ok;
+  } else {
     m.status = LineStatus::too_few_rows;
-    return m;
   }
-
-  // Least squares u = a + b (v - v_mean); rows are distinct, so the fit is well posed.
-  double v_mean = 0, u_mean = 0, width_mean = 0;
-  for (int i = 0; i < m.rows_used; ++i) {
-    v_mean += ws.row_v[i];
-    u_mean += ws.row_u[i];
-    width_mean += ws.row_width[i];
-  }
-  v_mean /= m.rows_used;
-  u_mean /= m.rows_used;
-  width_mean /= m.rows_used;
-  double svv = 0, svu = 0;
-  for (int i = 0; i < m.rows_used; ++i) {
-    const double dv = ws.row_v[i] - v_mean;
-    svv += dv * dv;
-    svu += dv * (ws.row_u[i] - u_mean);
-  }
-  const double b = svu / svv;
-  double sse = 0;
-  for (int i = 0; i < m.rows_used; ++i) {
-    const double e = ws.row_u[i] - (u_mean + b * (ws.row_v[i] - v_mean));
-    sse += e * e;
-  }
-  m.residual_px = std::sqrt(sse / m.rows_used);
-  m.mean_run_width_px = width_mean;
-
-  m.lookahead_v_px = first + p.lookahead_fraction * (last - 1 - first);
-  m.lookahead_u_px = u_mean + b * (m.lookahead_v_px - v_mean);
-  const double half_width = w / 2.0;
-  m.offset = std::clamp(-(m.lookahead_u_px - (w - 1) / 2.0) / half_width, -1.0, 1.0);
-  m.slope = b;  // u grows downward-right, so du/dv > 0 means the tape lies further left higher up
-  // A straight tape leaves residuals well under its own width; a corner or clutter does not.
-  const double straightness = std::clamp(1.0 - m.residual_px / std::max(width_mean, 1.0), 0.0, 1.0);
-  m.confidence = (static_cast<double>(m.rows_used) / n) * straightness;
-  m.valid = true;
-  m.status = LineStatus::ok;
+  if (corner_rows) measure_corner(p, floor, ws, first_sideways, k1, n, first, last, w, m);
   return m;
 }
 
@@ -177,6 +326,15 @@ void line_sample_rows(int height_px, const LinePipelineParams& p, std::vector<in
   for (int k = 0; k < n; ++k) rows[k] = sample_row(first, last, n, k);
 }
 
+bool line_floor_point(const LinePipelineParams& params, int width_px, int height_px, double u_px, double v_px,
+                      double& x_m, double& y_m) {
+  const FloorModel floor(params, width_px, height_px);
+  if (floor.ray_scale(v_px) <= 0) return false;
+  x_m = floor.ahead_at(v_px);
+  y_m = floor.lateral_at(u_px, v_px);
+  return true;
+}
+
 LineMeasurement detect_line(const cv::Mat& gray, const LinePipelineParams& params) {
   LineWorkspace ws;
   return detect_line(gray, params, ws);
@@ -184,7 +342,9 @@ LineMeasurement detect_line(const cv::Mat& gray, const LinePipelineParams& param
 
 LinePipelineParams parse_line_pipeline_params(const JsonObject& o) {
   o.only_keys({"roi_top_fraction", "sample_rows", "lookahead_fraction", "dark_ratio", "min_contrast_gray",
-               "min_run_px", "max_run_fraction", "min_rows", "max_gap_rows"});
+               "min_run_px", "max_run_fraction", "min_rows", "max_gap_rows", "tape_width_m",
+               "sideways_width_ratio", "min_corner_rows", "camera_height_m", "camera_ahead_m",
+               "camera_pitch_down_deg", "camera_hfov_deg"});
   LinePipelineParams p;
   p.roi_top_fraction = o.number("roi_top_fraction", 0.0, 0.95);
   p.sample_rows = o.integer("sample_rows", 2, 4096);
@@ -195,6 +355,16 @@ LinePipelineParams parse_line_pipeline_params(const JsonObject& o) {
   p.max_run_fraction = o.number("max_run_fraction", 0.01, 1.0);
   p.min_rows = o.integer("min_rows", 2, 4096);
   p.max_gap_rows = o.integer("max_gap_rows", 0, 4096);
+  p.tape_width_m = o.number("tape_width_m", 0.005, 1.0);
+  p.sideways_width_ratio = o.number("sideways_width_ratio", 1.2, 20.0);
+  p.min_corner_rows = o.integer("min_corner_rows", 1, 4096);
+  p.camera_height_m = o.number("camera_height_m", 0.05, 2.0);
+  p.camera_ahead_m = o.number("camera_ahead_m", -1.0, 1.0);
+  p.camera_pitch_down_deg = o.number("camera_pitch_down_deg", 1.0, 89.0);
+  p.camera_hfov_deg = o.number("camera_hfov_deg", 10.0, 170.0);
+  if (p.min_corner_rows > p.sample_rows)
+    o.fail("min_corner_rows", fmt::format("{} exceeds sample_rows ({}): no image could show a corner",
+                                          p.min_corner_rows, p.sample_rows));
   if (p.min_rows > p.sample_rows)
     o.fail("min_rows", fmt::format("{} exceeds sample_rows ({}): no image could give a valid line",
                                    p.min_rows, p.sample_rows));

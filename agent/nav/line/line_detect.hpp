@@ -5,6 +5,9 @@
 // tape is followed up the image from the bottom as one connected band of per-row dark runs (so the
 // next leg of the course, seen across the floor, is not mistaken for it), and a least-squares line
 // through the runs' centres gives the offset at a look-ahead row and the slope.
+// Corners: where the tape turns 90 deg it crosses the view sideways, so the band's runs become much
+// wider than the tape. Those rows are not part of the line (the fit uses the "stem" below them); they
+// are reported as a corner: its side and, through the camera's floor model, how far ahead it is.
 // Only `sample_rows` rows of the ROI are read (line_sample_rows), so a renderer may fill only those.
 // Pure: no I/O, no threads; with a caller-owned workspace it allocates nothing after the first call.
 #pragma once
@@ -30,6 +33,16 @@ struct LinePipelineParams {
   int min_rows = 6;                 // sampled rows that must show the tape for a valid line
   int max_gap_rows = 4;             // sampled rows without tape tolerated inside the band (the 3 cm gap
                                     // covers up to 3 at the ROI's bottom); more ends the band
+  // Corners and the floor model (the camera's calibration as the line follower knows it: a level body
+  // at standing height; robot.json "camera" plus the body's standing height).
+  double tape_width_m = 0.10;           // the tape's width (Table 3)
+  double sideways_width_ratio = 2.0;    // a band row wider than this many tape widths (at its range) is
+                                        // the tape running across the view: a corner, not the line
+  int min_corner_rows = 2;              // sideways rows needed to report a corner
+  double camera_height_m = 0.37;        // optical centre above the floor, m
+  double camera_ahead_m = 0.30;         // optical centre ahead of the body origin, m
+  double camera_pitch_down_deg = 35.0;  // optical axis below the horizontal
+  double camera_hfov_deg = 70.0;        // horizontal field of view (square pixels)
 };
 
 // Why a measurement is not valid.
@@ -57,13 +70,30 @@ struct LineMeasurement {
   double residual_px = 0.0;  // rms distance of the row centroids from the fitted line
   int floor_gray = 0;        // ROI median, the reference brightness
   int threshold_gray = 0;    // pixels below this are tape candidates
+  // The line on the floor model (from the same stem rows; meaningful when valid).
+  double heading_rad =
+      0.0;                 // the tape's direction relative to the body's x axis, + = it runs off to the left
+  double lateral_m = 0.0;  // where the tape's centre line passes abeam the body origin, + = left
+  double stem_length_m = 0.0;  // how much of it is in view, along the body's x axis (short = noisy heading)
+  double stem_far_m = 0.0;     // how far ahead of the body origin it is seen to reach, m
+  // A corner: the band turns sideways (independent of `valid`: the stem may already be out of view).
+  bool corner = false;
+  int corner_side = 0;            // +1 = the tape turns LEFT, -1 = right
+  double corner_ahead_m = 0.0;    // the corner (where the centre lines meet), ahead of the body origin, m
+  double corner_lateral_m = 0.0;  // + = left of the body's x axis, m
+  int corner_rows = 0;            // sampled rows showing the sideways run
 };
 
 // Buffers reused across calls.
 struct LineWorkspace {
-  std::vector<double> row_v;      // image row of each accepted centroid
-  std::vector<double> row_u;      // centroid column
-  std::vector<double> row_width;  // run width, px
+  std::vector<double> row_v;           // image row of each accepted centroid
+  std::vector<double> row_u;           // centroid column
+  std::vector<double> row_width;       // run width, px
+  std::vector<int> row_begin;          // first dark column of the run
+  std::vector<int> row_end;            // one past its last
+  std::vector<int> row_k;              // sample index of the row (0 = the ROI's bottom sampled row)
+  std::vector<std::uint8_t> row_kind;  // stem, sideways or cut by the image edge (line_detect.cpp)
+  std::vector<int> stem;               // indices of the band rows that make the line (below any corner)
   std::array<std::uint32_t, 256> histogram{};
 };
 
@@ -76,6 +106,12 @@ void line_sample_rows(int height_px, const LinePipelineParams& params, std::vect
 // `gray` must be CV_8UC1 and non-empty (std::invalid_argument otherwise).
 LineMeasurement detect_line(const cv::Mat& gray, const LinePipelineParams& params, LineWorkspace& workspace);
 LineMeasurement detect_line(const cv::Mat& gray, const LinePipelineParams& params);
+
+// The floor point seen at pixel (u, v) of a `width_px` x `height_px` image on the pipeline's floor
+// model, in the body frame (x ahead of the body origin, y left), or false if the pixel looks at or
+// above the horizon.
+bool line_floor_point(const LinePipelineParams& params, int width_px, int height_px, double u_px, double v_px,
+                      double& x_m, double& y_m);
 
 // Every field required, ranges checked, unknown keys rejected; errors name the field.
 LinePipelineParams parse_line_pipeline_params(const JsonObject& o);

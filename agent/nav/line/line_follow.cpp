@@ -3,7 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
+
+#include "shared/math/vec2.hpp"
 
 namespace s2d {
 
@@ -17,6 +20,12 @@ const char* to_string(LineFollowMode m) {
       return "extrapolating";
     case LineFollowMode::lost:
       return "lost";
+    case LineFollowMode::corner_approach:
+      return "corner_approach";
+    case LineFollowMode::corner_turn:
+      return "corner_turn";
+    case LineFollowMode::corner_exit:
+      return "corner_exit";
   }
   return "?";
 }
@@ -28,19 +37,46 @@ double line_follow_yaw_rate(const LineFollowParams& p, double offset, double off
 
 namespace {
 
-void on_valid_frame(const LineFollowParams& p, LineFollowState& s, const LineMeasurement& m, double t_s,
-                    LineFollowOutput& out) {
-  if (s.mode == LineFollowMode::extrapolating || s.mode == LineFollowMode::lost) {
-    const double latency = t_s - s.lost_since_t_s;
-    ++s.recoveries;
-    s.last_recovery_latency_s = latency;
-    s.max_recovery_latency_s = std::max(s.max_recovery_latency_s, latency);
-    out.events.push_back(
-        {t_s, "line_recovered",
-         fmt::format("line re-acquired after {:.3f} s (recovery latency; lost at t={:.3f} s{})", latency,
-                     s.lost_since_t_s, s.mode == LineFollowMode::lost ? ", after the timeout" : "")});
-  }
-  // The derivative needs two consecutive valid frames; across a dropout it restarts from zero.
+// How much of each new heading measurement enters the leg's heading — in full only for a stem this long
+// on the floor (a short one near a corner gives a noisy direction) — and the largest disagreement still
+// taken as a measurement of the same leg.
+constexpr double kLegYawBlend = 0.25;
+constexpr double kFullStem_m = 0.25;
+constexpr double kLegYawGate_rad = 25.0 * kPi / 180.0;
+
+const char* side_name(int side) {
+  return side > 0 ? "left" : "right";
+}
+
+void sub_event(LineFollowOutput& out, double t_s, LineFollowMode from, LineFollowMode to,
+               const std::string& why) {
+  out.events.push_back(
+      {t_s, "sub_transition", fmt::format("line {} -> {}: {}", to_string(from), to_string(to), why)});
+}
+
+void enter(LineFollowState& s, LineFollowMode next, double t_s, LineFollowOutput& out,
+           const std::string& why) {
+  sub_event(out, t_s, s.mode, next, why);
+  s.mode = next;
+}
+
+void end_dropout(LineFollowState& s, double t_s, LineFollowOutput& out) {
+  if (s.mode != LineFollowMode::extrapolating && s.mode != LineFollowMode::lost) return;
+  const double latency = t_s - s.lost_since_t_s;
+  ++s.recoveries;
+  s.last_recovery_latency_s = latency;
+  s.max_recovery_latency_s = std::max(s.max_recovery_latency_s, latency);
+  out.events.push_back(
+      {t_s, "line_recovered",
+       fmt::format("line re-acquired after {:.3f} s (recovery latency; lost at t={:.3f} s{})", latency,
+                   s.lost_since_t_s, s.mode == LineFollowMode::lost ? ", after the timeout" : "")});
+  s.current_dropout_s = 0.0;
+}
+
+void on_valid_frame(const LineFollowParams& p, LineFollowState& s, const LineMeasurement& m, double yaw,
+                    double t_s, LineFollowOutput& out) {
+  end_dropout(s, t_s, out);
+  // The derivative needs two consecutive valid frames; across a dropout or a corner it restarts from zero.
   const bool consecutive = s.mode == LineFollowMode::tracking && t_s > s.last_valid_t_s;
   s.last_offset_rate_ps = consecutive ? (m.offset - s.last_offset) / (t_s - s.last_valid_t_s) : 0.0;
   s.mode = LineFollowMode::tracking;
@@ -49,20 +85,35 @@ void on_valid_frame(const LineFollowParams& p, LineFollowState& s, const LineMea
   s.last_offset = m.offset;
   s.last_slope = m.slope;
   s.last_intercept_px = m.lookahead_u_px;
+  s.yaw_at_valid_rad = yaw;
   s.yaw_since_valid_rad = 0.0;
+  const double leg = wrap_angle(yaw + m.heading_rad);
+  if (!s.leg_yaw_known) {
+    s.leg_yaw_rad = leg;
+    s.leg_yaw_known = true;
+  } else if (std::abs(wrap_angle(leg - s.leg_yaw_rad)) < kLegYawGate_rad) {
+    const double weight = kLegYawBlend * std::clamp(m.stem_length_m / kFullStem_m, 0.0, 1.0);
+    s.leg_yaw_rad = wrap_angle(s.leg_yaw_rad + weight * wrap_angle(leg - s.leg_yaw_rad));
+  }
   s.cmd_vx_mps = p.forward_speed_mps;
   s.cmd_vyaw_rps = line_follow_yaw_rate(p, m.offset, s.last_offset_rate_ps, m.slope);
   out.fresh = true;
+  // A line seen running on well past where the corner was expected: that corner was another tape.
+  if (s.corner_side != 0 && !m.corner && m.stem_far_m > s.corner_at_m - s.travelled_m + p.corner_match_m) {
+    out.events.push_back(
+        {t_s, "sub_transition",
+         fmt::format("line corner cancelled: the line runs on to {:.2f} m ahead, past the corner "
+                     "expected {:.2f} m ahead",
+                     m.stem_far_m, s.corner_at_m - s.travelled_m)});
+    s.corner_side = 0;
+  }
 }
 
-void on_frame_without_line(const LineFollowParams& p, LineFollowState& s, const LineMeasurement& m,
-                           double t_s, LineFollowOutput& out) {
-  if (s.mode != LineFollowMode::tracking) return;  // still waiting, or already in a dropout
+void start_dropout(const LineFollowParams& p, LineFollowState& s, const std::string& why, double t_s,
+                   LineFollowOutput& out) {
   s.mode = LineFollowMode::extrapolating;
   s.lost_since_t_s = t_s;
   ++s.lost_line_events;
-  const std::string why = m.valid ? fmt::format("confidence {:.2f} < {:.2f}", m.confidence, p.min_confidence)
-                                  : std::string(to_string(m.status));
   out.events.push_back(
       {t_s, "lost_line",
        fmt::format("no line in frame ({}); extrapolating the last line (offset {:+.3f}, slope "
@@ -70,23 +121,126 @@ void on_frame_without_line(const LineFollowParams& p, LineFollowState& s, const 
                    why, s.last_offset, s.last_slope, s.last_valid_t_s, p.lost_line_timeout_s)});
 }
 
+std::string no_line_reason(const LineFollowParams& p, const LineMeasurement& m) {
+  return m.valid ? fmt::format("confidence {:.2f} < {:.2f}", m.confidence, p.min_confidence)
+                 : std::string(to_string(m.status));
+}
+
+// A corner in the frame: a new one is remembered; one seen again near where it was predicted refines the
+// estimate; anything else (another tape farther on) is ignored.
+void note_corner(const LineFollowParams& p, LineFollowState& s, const LineMeasurement& m, double t_s,
+                 LineFollowOutput& out) {
+  if (!m.corner || m.corner_side == 0) return;
+  const double at = s.travelled_m + m.corner_ahead_m;
+  if (s.corner_side == 0) {
+    s.corner_side = m.corner_side;
+    s.corner_at_m = at;
+    s.corner_seen_t_s = t_s;
+    out.events.push_back({t_s, "sub_transition",
+                          fmt::format("line corner ahead: the tape turns {} {:.2f} m ahead",
+                                      side_name(m.corner_side), m.corner_ahead_m)});
+  } else if (m.corner_side == s.corner_side && std::abs(at - s.corner_at_m) < p.corner_match_m) {
+    s.corner_at_m = at;
+  }
+}
+
+double hold_heading(const LineFollowParams& p, double target_yaw, double yaw, double limit) {
+  return std::clamp(p.heading_gain_rps_per_rad * wrap_angle(target_yaw - yaw), -limit, limit);
+}
+
+void begin_turn(const LineFollowParams& p, LineFollowState& s, double yaw, double t_s,
+                LineFollowOutput& out) {
+  const double from = s.leg_yaw_known ? s.leg_yaw_rad : yaw;
+  s.turn_target_yaw_rad = wrap_angle(from + s.corner_side * deg_to_rad(p.corner_angle_deg));
+  enter(s, LineFollowMode::corner_turn, t_s, out,
+        fmt::format("turning {} {:.0f} deg, {:.2f} m before the corner", side_name(s.corner_side),
+                    p.corner_angle_deg, s.corner_at_m - s.travelled_m));
+}
+
+// A fresh camera result: what it means depends on what the follower is doing.
+void on_frame(const LineFollowParams& p, LineFollowState& s, const LineMeasurement& m, double yaw, double t_s,
+              LineFollowOutput& out) {
+  const bool line = m.valid && m.confidence >= p.min_confidence;
+  if (s.mode != LineFollowMode::corner_turn) note_corner(p, s, m, t_s, out);
+  switch (s.mode) {
+    case LineFollowMode::corner_turn:  // closed on the IMU yaw: frames wait until it is done
+      break;
+    case LineFollowMode::corner_approach:
+      if (line) on_valid_frame(p, s, m, yaw, t_s, out);  // the stem showed again
+      break;
+    case LineFollowMode::corner_exit:
+      if (line) {
+        on_valid_frame(p, s, m, yaw, t_s, out);
+      } else if (s.corner_side != 0) {
+        enter(s, LineFollowMode::corner_approach, t_s, out, "the next corner is in view, its leg is not");
+      } else {
+        // Nothing on the new leg yet: carry a line straight along it.
+        s.last_offset = 0.0;
+        s.last_slope = 0.0;
+        s.last_offset_rate_ps = 0.0;
+        s.last_valid_t_s = t_s;
+        s.yaw_at_valid_rad = s.leg_yaw_rad;
+        s.yaw_since_valid_rad = wrap_angle(yaw - s.yaw_at_valid_rad);
+        start_dropout(p, s, no_line_reason(p, m) + " after the corner", t_s, out);
+      }
+      break;
+    case LineFollowMode::waiting:
+    case LineFollowMode::tracking:
+    case LineFollowMode::extrapolating:
+    case LineFollowMode::lost:
+      if (line) {
+        on_valid_frame(p, s, m, yaw, t_s, out);
+      } else if (s.corner_side != 0 && s.mode != LineFollowMode::lost) {
+        // The stem has left the view below the corner: the rest is walked blind. (Once lost, only the
+        // line itself brings the robot back.)
+        end_dropout(s, t_s, out);
+        if (!s.leg_yaw_known) {
+          s.leg_yaw_rad = yaw;
+          s.leg_yaw_known = true;
+        }
+        enter(s, LineFollowMode::corner_approach, t_s, out,
+              fmt::format("stem out of view, corner {:.2f} m ahead", s.corner_at_m - s.travelled_m));
+      } else if (s.mode == LineFollowMode::tracking) {
+        start_dropout(p, s, no_line_reason(p, m), t_s, out);
+      }
+      break;
+  }
+}
+
 }  // namespace
 
 LineFollowOutput line_follow_step(const LineFollowParams& p, LineFollowState& s, const LineMeasurement* fresh,
-                                  double t_s) {
+                                  const LineFollowMotion& motion, double t_s) {
   LineFollowOutput out;
-  // The command held since the previous step turned the robot; the carried-forward line turns with it.
-  const double dt = s.has_prev_step ? std::max(0.0, t_s - s.prev_step_t_s) : 0.0;
-  s.yaw_since_valid_rad += s.cmd_vyaw_rps * dt;
+  if (s.has_prev_step)
+    s.travelled_m += std::hypot(motion.odom_x_m - s.prev_odom_x_m, motion.odom_y_m - s.prev_odom_y_m);
   s.has_prev_step = true;
   s.prev_step_t_s = t_s;
+  s.prev_odom_x_m = motion.odom_x_m;
+  s.prev_odom_y_m = motion.odom_y_m;
+  const double yaw = motion.yaw_rad;
+  s.yaw_since_valid_rad = wrap_angle(yaw - s.yaw_at_valid_rad);
 
-  if (fresh) {
-    if (fresh->valid && fresh->confidence >= p.min_confidence)
-      on_valid_frame(p, s, *fresh, t_s, out);
-    else
-      on_frame_without_line(p, s, *fresh, t_s, out);
+  if (fresh) on_frame(p, s, *fresh, yaw, t_s, out);
+
+  if (s.corner_side != 0 && t_s - s.corner_seen_t_s > p.corner_timeout_s && s.mode != LineFollowMode::lost) {
+    // The corner never came: the line is lost (and reported as a loss, so a later recovery pairs with it).
+    out.events.push_back({t_s, "lost_line",
+                          fmt::format("the corner seen at t={:.3f} s was not reached within {:.2f} s",
+                                      s.corner_seen_t_s, p.corner_timeout_s)});
+    out.events.push_back(
+        {t_s, "info",
+         fmt::format("line follower timeout: corner seen at t={:.3f} s not taken within {:.2f} s; stopped",
+                     s.corner_seen_t_s, p.corner_timeout_s)});
+    ++s.lost_line_events;
+    ++s.timeouts;
+    s.corner_side = 0;
+    s.mode = LineFollowMode::lost;
+    s.lost_since_t_s = t_s;
   }
+  const bool turn_due = s.corner_side != 0 && s.travelled_m >= s.corner_at_m - p.corner_turn_in_m;
+  if (turn_due && (s.mode == LineFollowMode::tracking || s.mode == LineFollowMode::corner_approach))
+    begin_turn(p, s, yaw, t_s, out);
 
   switch (s.mode) {
     case LineFollowMode::waiting:
@@ -97,10 +251,32 @@ LineFollowOutput line_follow_step(const LineFollowParams& p, LineFollowState& s,
       out.offset = s.last_offset;
       out.slope = s.last_slope;
       break;
+    case LineFollowMode::corner_approach:
+    case LineFollowMode::corner_exit:
+      s.cmd_vx_mps = p.forward_speed_mps;
+      s.cmd_vyaw_rps = hold_heading(p, s.leg_yaw_rad, yaw, p.max_yaw_rate_rps);
+      break;
+    case LineFollowMode::corner_turn: {
+      const double error = wrap_angle(s.turn_target_yaw_rad - yaw);
+      if (std::abs(error) < deg_to_rad(p.corner_done_deg)) {
+        s.leg_yaw_rad = s.turn_target_yaw_rad;
+        s.leg_yaw_known = true;
+        s.corner_side = 0;
+        ++s.corners_taken;
+        enter(s, LineFollowMode::corner_exit, t_s, out,
+              fmt::format("turn done (heading {:+.1f} deg off its target)", rad_to_deg(error)));
+        s.cmd_vx_mps = p.forward_speed_mps;
+        s.cmd_vyaw_rps = hold_heading(p, s.leg_yaw_rad, yaw, p.max_yaw_rate_rps);
+      } else {
+        s.cmd_vx_mps = p.corner_speed_mps;
+        s.cmd_vyaw_rps = hold_heading(p, s.turn_target_yaw_rad, yaw, p.corner_yaw_rate_rps);
+      }
+      break;
+    }
     case LineFollowMode::extrapolating:
     case LineFollowMode::lost:
       s.current_dropout_s = t_s - s.lost_since_t_s;
-      if (s.current_dropout_s > p.lost_line_timeout_s) {
+      if (s.mode == LineFollowMode::lost || s.current_dropout_s > p.lost_line_timeout_s) {
         if (s.mode != LineFollowMode::lost) {
           s.mode = LineFollowMode::lost;
           ++s.timeouts;
@@ -131,7 +307,9 @@ LineFollowOutput line_follow_step(const LineFollowParams& p, LineFollowState& s,
 
 LineFollowParams parse_line_follow_params(const JsonObject& o) {
   o.only_keys({"forward_speed_mps", "kp_rps", "kd_rad", "k_slope_rps", "max_yaw_rate_rps",
-               "lost_line_timeout_s", "min_confidence", "dropout_yaw_gain_per_rad"});
+               "lost_line_timeout_s", "min_confidence", "dropout_yaw_gain_per_rad", "corner_angle_deg",
+               "corner_turn_in_m", "corner_speed_mps", "corner_yaw_rate_rps", "heading_gain_rps_per_rad",
+               "corner_done_deg", "corner_match_m", "corner_timeout_s"});
   LineFollowParams p;
   // Sport API: vx -2.5..3.8 m/s, vyaw +-4 rad/s. Following runs forward only.
   p.forward_speed_mps = o.number("forward_speed_mps", 0.0, 3.8);
@@ -142,6 +320,15 @@ LineFollowParams parse_line_follow_params(const JsonObject& o) {
   p.lost_line_timeout_s = o.number("lost_line_timeout_s", 0.0, 60.0);
   p.min_confidence = o.number("min_confidence", 0.0, 1.0);
   p.dropout_yaw_gain_per_rad = o.number("dropout_yaw_gain_per_rad", 0.0, 20.0);
+  p.corner_angle_deg = o.number("corner_angle_deg", 10.0, 180.0);
+  p.corner_turn_in_m = o.number("corner_turn_in_m", -0.5, 0.5);
+  // At least the paper's 0.02 m/s: slower, the Go2 switches to its turn-in-place gait (Section 4.3).
+  p.corner_speed_mps = o.number("corner_speed_mps", 0.02, 3.8);
+  p.corner_yaw_rate_rps = o.number("corner_yaw_rate_rps", 0.1, 4.0);
+  p.heading_gain_rps_per_rad = o.number("heading_gain_rps_per_rad", 0.1, 50.0);
+  p.corner_done_deg = o.number("corner_done_deg", 0.1, 45.0);
+  p.corner_match_m = o.number("corner_match_m", 0.01, 2.0);
+  p.corner_timeout_s = o.number("corner_timeout_s", 0.5, 60.0);
   return p;
 }
 

@@ -148,7 +148,10 @@ std::string format_ablation_text(const AblationResult& r) {
   } else {
     const AblationPooled& p = *r.pooled;
     std::string rates;
-    for (double f : p.rates_hz) rates += (rates.empty() ? "" : "/") + fmt::format("{:g}", f);
+    for (double f : p.rates_hz) {
+      if (!rates.empty()) rates.push_back('/');
+      rates.append(fmt::format("{:g}", f));
+    }
     out += fmt::format("Pooled over {} Hz at {:.2f} m/s: continuous {}/{}, settle {}/{}, Fisher p = {}\n",
                        rates, p.speed_mps, p.continuous_k, p.continuous_n, p.settle_k, p.settle_n,
                        num(p.fisher_p, "{:.3g}"));
