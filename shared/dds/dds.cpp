@@ -1,0 +1,89 @@
+#include "shared/dds/dds.hpp"
+
+#include <ctime>
+
+#include <fmt/format.h>
+
+namespace s2d::dds {
+
+dds_entity_t check(dds_entity_t rc, const char* what) {
+  if (rc < 0) throw DdsError(fmt::format("{} failed: {}", what, dds_strretcode(rc)));
+  return rc;
+}
+
+Entity& Entity::operator=(Entity&& o) noexcept {
+  if (this != &o) {
+    if (e_ > 0) dds_delete(e_);
+    e_ = std::exchange(o.e_, 0);
+  }
+  return *this;
+}
+
+Entity::~Entity() {
+  if (e_ > 0) dds_delete(e_);
+}
+
+QosProfile best_effort(int depth) { return {false, false, depth, 0}; }
+QosProfile reliable_volatile(int depth) { return {true, false, depth, 0}; }
+QosProfile reliable_transient(int depth) { return {true, true, depth, 0}; }
+
+Qos::Qos(const QosProfile& p) : q_(dds_create_qos()) {
+  if (p.reliable)
+    dds_qset_reliability(q_, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+  else
+    dds_qset_reliability(q_, DDS_RELIABILITY_BEST_EFFORT, 0);
+  dds_qset_durability(q_, p.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
+  dds_qset_history(q_, DDS_HISTORY_KEEP_LAST, p.history_depth < 1 ? 1 : p.history_depth);
+  if (p.liveliness_lease_ms > 0) dds_qset_liveliness(q_, DDS_LIVELINESS_AUTOMATIC, DDS_MSECS(p.liveliness_lease_ms));
+}
+
+Qos::~Qos() { dds_delete_qos(q_); }
+
+Participant::Participant(int domain_id) : domain_(domain_id) {
+  if (domain_id < 0 || domain_id > 232)
+    throw DdsError(fmt::format("DDS domain id {} is out of range: use 0..232 (0 on a real Go2)", domain_id));
+  pp_ = Entity(check(dds_create_participant(static_cast<dds_domainid_t>(domain_id), nullptr, nullptr),
+                     "dds_create_participant (check CYCLONEDDS_URI and the network interface)"));
+}
+
+dds_entity_t make_topic(const Participant& pp, const dds_topic_descriptor_t& desc, const std::string& name) {
+  return check(dds_create_topic(pp.get(), &desc, name.c_str(), nullptr, nullptr),
+               fmt::format("dds_create_topic({})", name).c_str());
+}
+
+int publication_matched_count(dds_entity_t writer) {
+  dds_publication_matched_status_t st{};
+  if (dds_get_publication_matched_status(writer, &st) < 0) return 0;
+  return static_cast<int>(st.current_count);
+}
+
+int subscription_matched_count(dds_entity_t reader) {
+  dds_subscription_matched_status_t st{};
+  if (dds_get_subscription_matched_status(reader, &st) < 0) return 0;
+  return static_cast<int>(st.current_count);
+}
+
+int liveliness_alive_count(dds_entity_t reader) {
+  dds_liveliness_changed_status_t st{};
+  if (dds_get_liveliness_changed_status(reader, &st) < 0) return 0;
+  return static_cast<int>(st.alive_count);
+}
+
+bool wait_for_data(dds_entity_t reader, std::chrono::milliseconds timeout) {
+  const dds_entity_t pp = dds_get_participant(reader);
+  Entity ws(check(dds_create_waitset(pp), "dds_create_waitset"));
+  Entity cond(check(dds_create_readcondition(reader, DDS_ANY_STATE), "dds_create_readcondition"));
+  check(dds_waitset_attach(ws.get(), cond.get(), 0), "dds_waitset_attach");
+  dds_attach_t xs[1];
+  const dds_return_t n = dds_waitset_wait(ws.get(), xs, 1, DDS_MSECS(timeout.count()));
+  cond = Entity();  // detach before the waitset goes
+  return n > 0;
+}
+
+std::int64_t wall_clock_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+
+}  // namespace s2d::dds

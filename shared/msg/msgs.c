@@ -1,0 +1,1 @@
+/* Anchor for the static library that carries the idlc-generated type code. */
