@@ -103,7 +103,9 @@ void Recorder::State::commit(const sql::Connection& c, WriterStatements& st, Rec
       ++(refused(st.frames.insert(trial_id, f)) ? next.rejected : next.committed).frames;
     next.dropped = dropped;
     st.counts.write(trial_id, next.committed, next.dropped, next.rejected);
-    if (final_commit) rows::end_trial(c, trial_id, end_status, end_note, now_utc_ns());
+    if (final_commit)
+      rows::end_trial(c, trial_id, end_status, end_note,
+                      end_status == TrialStatus::interrupted ? std::optional<std::int64_t>() : now_utc_ns());
     st.commit.run();
   } catch (...) {
     sqlite3_exec(c.get(), "ROLLBACK", nullptr, nullptr, nullptr);
@@ -239,9 +241,9 @@ bool Recorder::record(RoiFrame frame) {
 }
 
 RecorderProgress Recorder::finish(TrialStatus status, const std::string& note) {
-  if (status != TrialStatus::finished && status != TrialStatus::aborted) {
-    throw ConfigError("a recording ends as finished or aborted");
-  }
+  // interrupted: the producer vanished mid-trial (e.g. the agent's DDS writers are gone); the
+  // recording keeps what arrived and, like a crashed recorder's trial, has no end time.
+  if (status == TrialStatus::running) throw ConfigError("a recording ends as finished, aborted or interrupted");
   if (!state_->writer.joinable())
     throw StoreError(fmt::format("{}: recording already finished", state_->path));
   {

@@ -152,9 +152,14 @@ void write_counts(const sql::Connection& c, std::int64_t trial_id, const StreamC
 }
 
 void end_trial(const sql::Connection& c, std::int64_t trial_id, TrialStatus status, const std::string& note,
-               std::int64_t end_utc_ns) {
+               std::optional<std::int64_t> end_utc_ns) {
   sql::Statement st(c, "UPDATE trials SET status = ?, status_note = ?, end_utc_ns = ? WHERE id = ?");
-  st.bind(1, to_string(status)).bind(2, note).bind(3, end_utc_ns).bind(4, trial_id).run();
+  st.bind(1, to_string(status)).bind(2, note);
+  if (end_utc_ns)
+    st.bind(3, *end_utc_ns);
+  else
+    st.bind_null(3);
+  st.bind(4, trial_id).run();
 }
 
 std::optional<TrialInfo> read_trial(const sql::Connection& c, std::int64_t trial_id) {

@@ -1,6 +1,7 @@
 // Internal to db/: writing a trial's own row (start, progress counters, end) and reading it back.
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,7 +38,7 @@ void write_counts(const sql::Connection& c, std::int64_t trial_id, const StreamC
                   const StreamCounts& dropped, const StreamCounts& rejected);
 
 void end_trial(const sql::Connection& c, std::int64_t trial_id, TrialStatus status, const std::string& note,
-               std::int64_t end_utc_ns);
+               std::optional<std::int64_t> end_utc_ns  /* none: interrupted */);
 
 // The trial's row, or nullopt.
 std::optional<TrialInfo> read_trial(const sql::Connection& c, std::int64_t trial_id);

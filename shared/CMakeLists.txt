@@ -11,7 +11,7 @@ target_compile_definitions(s2d_shared PRIVATE S2D_ASSETS_DIR="${S2D_ASSETS_DIR}"
 target_link_libraries(s2d_shared PUBLIC fmt::fmt PRIVATE nlohmann_json::nlohmann_json)
 
 # Analysis libraries (statistics, labels, corridor feasibility), one folder each.
-foreach(part IN ITEMS analysis msg)
+foreach(part IN ITEMS analysis msg go2)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

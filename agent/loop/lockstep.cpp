@@ -4,6 +4,7 @@
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 
+#include "agent/loop/coordinator_results.hpp"
 #include "agent/nav/coordinator.hpp"
 #include "agent/sim/camera/render_camera.hpp"
 
@@ -61,12 +62,15 @@ TrialRecord run_lockstep_trial(const SimWorld& w, const nav::NavParams& params, 
     while (camera && next_frame_t <= t + 1e-12) {
       advance(w, s, next_frame_t, rec.events);
       const std::uint64_t frame_seed = (o.seed << 20) ^ static_cast<std::uint64_t>(frame_index);
-      // Only the rows the pipeline reads, unless the ROI is kept as an image.
-      if (o.keep_roi_jpeg) render_camera(w.camera, *w.floor, body_pose(s), frame_seed, image, roi.first, roi.second);
-      else render_camera_rows(w.camera, *w.floor, body_pose(s), frame_seed, image, sampled_rows);
+      // Only the rows the pipeline reads, unless this frame's ROI is kept as an image.
+      const bool keep = o.keep_roi_jpeg && frame_index % std::max(1, o.roi_keep_every) == 0;
+      if (keep)
+        render_camera(w.camera, *w.floor, body_pose(s), frame_seed, image, roi.first, roi.second);
+      else
+        render_camera_rows(w.camera, *w.floor, body_pose(s), frame_seed, image, sampled_rows);
       latest_line = detect_line(image, p.line_pipeline, workspace);
       line_fresh = true;
-      if (o.keep_roi_jpeg) {
+      if (keep) {
         RoiFrame f;
         f.t_s = next_frame_t;
         const cv::Mat crop = image.rowRange(roi.first, roi.second);
@@ -132,25 +136,28 @@ TrialRecord run_lockstep_trial(const SimWorld& w, const nav::NavParams& params, 
       break;
     }
     prev_t = t;
-    const double jitter = p.loop.jitter_fraction > 0 ? loop_rng.uniform(-1.0, 1.0) * p.loop.jitter_fraction : 0.0;
+    const double jitter =
+        p.loop.jitter_fraction > 0 ? loop_rng.uniform(-1.0, 1.0) * p.loop.jitter_fraction : 0.0;
     t += period * (1.0 + jitter);
   }
   std::stable_sort(rec.events.begin(), rec.events.end(),
                    [](const TrialEvent& a, const TrialEvent& b) { return a.t_s < b.t_s; });
   rec.finished = cs.finished && !s.fallen;
   rec.failed = cs.failed || s.fallen || rec.failure_mode == "timeout";
-  if (s.fallen) rec.failure_mode = "fall";
-  else if (cs.failed) rec.failure_mode = cs.failure_mode;
+  if (s.fallen)
+    rec.failure_mode = "fall";
+  else if (cs.failed)
+    rec.failure_mode = cs.failure_mode;
   rec.duration_s = exit_t >= 0 ? exit_t : t;
-  rec.transitions = cs.transitions;
-  rec.corridor_enter_t_s = cs.corridor_enter_t_s;
-  rec.corridor_exit_t_s = cs.corridor_exit_t_s;
-  rec.corridor_min_lateral_m = cs.corridor_min_lateral_m < 1e8 ? cs.corridor_min_lateral_m : -1.0;
-  rec.corridor_turn_deg = cs.corridor.turn_sign * (p.corridor.maneuver == nav::CorridorManeuver::split
-                                                        ? p.corridor.first_yaw_deg + p.corridor.second_yaw_deg
-                                                        : p.corridor.inplace_yaw_deg);
-  rec.lost_line_events = static_cast<int>(std::count_if(rec.events.begin(), rec.events.end(),
-                                                        [](const TrialEvent& e) { return e.kind == "lost_line"; }));
+  record_coordinator_results(cs, p, rec);
+  if (!rec.truth.empty()) {
+    // The true position at EXIT (the record runs on for the post-roll).
+    std::size_t i = rec.truth.size() - 1;
+    while (i > 0 && rec.truth[i].t_s > rec.duration_s + 1e-9) --i;
+    judge_line_end(w.sim.course, {rec.truth[i].x_m, rec.truth[i].y_m}, rec);
+  }
+  rec.lost_line_events = static_cast<int>(std::count_if(
+      rec.events.begin(), rec.events.end(), [](const TrialEvent& e) { return e.kind == "lost_line"; }));
   rec.max_recovery_s = max_recovery;
   rec.camera_frames = frame_index;
   return rec;

@@ -19,6 +19,7 @@ struct LockstepOptions {
   bool camera = true;             // run the camera pipeline (needed whenever the route follows a line)
   bool keep_roi_jpeg = false;     // keep JPEG-compressed ROI frames in the record
   int roi_jpeg_quality = 70;
+  int roi_keep_every = 1;         // keep every n-th camera frame (1 = all); the pipeline still sees all
 };
 
 TrialRecord run_lockstep_trial(const SimWorld& world, const nav::NavParams& params, const LockstepOptions& options,

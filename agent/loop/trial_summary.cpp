@@ -14,25 +14,16 @@ TrialSummary summarize(const TrialRecord& r) {
   s.failure_mode = s.success ? "" : (r.failure_mode.empty() ? "incomplete" : r.failure_mode);
   s.stair = stair_trace_label(r.telemetry);
   s.truth_outcome = stair_truth_outcome(r.telemetry, r.truth);
-  s.arrival_rule = "none";
-  for (const auto& e : r.events) {
-    if (e.kind == "arrival") {
-      const auto p = e.detail.find("rule ");
-      if (p != std::string::npos) s.arrival_rule = e.detail.substr(p + 5, e.detail.find(':', p) - p - 5);
-      const auto q = e.detail.find("peak events ");
-      if (q != std::string::npos) s.peak_events_at_arrival = std::stoi(e.detail.substr(q + 12));
-    }
-    if (e.kind == "watchdog") s.watchdog = true;
-  }
+  s.arrival_rule = r.arrival_rule;
+  s.peak_events_at_arrival = r.peak_events_at_arrival;
+  s.watchdog = r.watchdog;
   // A stair trial succeeds only on a safe arrival.
   if (r.kind == "stair" && s.success && s.truth_outcome && *s.truth_outcome != "safe") {
     s.success = false;
     s.failure_mode = *s.truth_outcome;
   }
   s.corridor = corridor_metrics(r.telemetry, r.truth);
-  if (r.kind == "corridor" && s.success && s.corridor.wall_contact) {
-    // Contact is reported, not a failure (the paper's baseline completed 14/20 with 12 contacts).
-  }
+  // Corridor wall contact is reported, not a failure (the paper's baseline completed 14/20 with 12 contacts).
   s.line = line_metrics(r.telemetry, r.events);
   return s;
 }
@@ -47,8 +38,9 @@ nlohmann::json to_json(const TrialSummary& s) {
   j["failure_mode"] = s.failure_mode.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.failure_mode);
   if (s.trial == "stair" || s.trial == "e2e") {
     j["truth_outcome"] = s.truth_outcome ? nlohmann::json(*s.truth_outcome) : nlohmann::json(nullptr);
-    j["arrival_t_s"] = s.stair.arrival_t_s >= 0 ? nlohmann::json(s.stair.arrival_t_s - s.stair.stair_start_t_s)
-                                                : nlohmann::json(nullptr);
+    j["arrival_t_s"] = s.stair.arrival_t_s >= 0
+                           ? nlohmann::json(s.stair.arrival_t_s - s.stair.stair_start_t_s)
+                           : nlohmann::json(nullptr);
     j["arrival_rule"] = s.arrival_rule;
     j["min_pitch_deg"] = s.stair.min_pitch_deg;
     j["max_nose_down_deg"] = s.stair.max_nose_down_deg;

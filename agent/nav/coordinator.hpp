@@ -19,21 +19,22 @@ namespace s2d::nav {
 
 struct CoordinatorState {
   UpperState upper = UpperState::LINE_FOLLOW;  // current upper state
-  std::size_t route_index = 0;          // next encounter on the route
-  bool sensors_ready = false;           // every stream has delivered once
-  double state_start_t_s = 0.0;         // when the upper state was entered
-  int transitions = 0;                  // upper-state transitions so far
-  bool finished = false;                // EXIT reached
-  bool failed = false;                  // a sub-controller gave up
-  std::string failure_mode;             // why, when failed
-  int corridor_signature_readings = 0;  // consecutive range readings with the corridor signature
-  double last_range_stamp_s = -1.0;     // to tell fresh range readings
-  LineFollowState line;                 // LINE_FOLLOW
-  AvoidanceState avoidance;             // AVOIDANCE
-  ReacquireState reacquire;             // LINE_REACQUIRE
-  CorridorState corridor;               // NARROW_CORRIDOR
-  StairState stair;                     // STAIR_TRAVERSAL
-  int avoid_side = 0;                   // side chosen at OBSTACLE_DETECTED
+  std::size_t route_index = 0;                 // next encounter on the route
+  bool sensors_ready = false;                  // every stream has delivered once
+  double state_start_t_s = 0.0;                // when the upper state was entered
+  int transitions = 0;                         // upper-state transitions so far
+  bool finished = false;                       // EXIT reached
+  bool failed = false;                         // a sub-controller gave up
+  std::string failure_mode;                    // why, when failed
+  int corridor_signature_readings = 0;         // consecutive range readings with the corridor signature
+  double last_range_stamp_s = -1.0;            // to tell fresh range readings
+  LineFollowState line;                        // LINE_FOLLOW
+  AvoidanceState avoidance;                    // AVOIDANCE
+  ReacquireState reacquire;                    // LINE_REACQUIRE
+  CorridorState corridor;                      // NARROW_CORRIDOR
+  StairState stair;                            // STAIR_TRAVERSAL
+  int avoid_side = 0;                          // side chosen at OBSTACLE_DETECTED
+  double avoid_front_m = 0.0;                  // front range it was chosen on (at a standstill), m
   // results kept for the trial summary
   double corridor_enter_t_s = -1.0, corridor_exit_t_s = -1.0;
   double corridor_min_lateral_m = 1e9;
@@ -42,7 +43,7 @@ struct CoordinatorState {
 struct CoordinatorOutput {
   SportCommand command;
   std::vector<TrialEvent> events;
-  std::uint8_t sub_state = 0;           // the active sub-controller's phase
+  std::uint8_t sub_state = 0;  // the active sub-controller's phase
   float line_offset = 0, line_slope = 0;
   bool line_valid = false;
 };
@@ -50,7 +51,7 @@ struct CoordinatorOutput {
 // The route's stair turn (+ left) from the platform's climb and descend sides.
 double summit_turn_deg(const Platform& p);
 
-CoordinatorOutput coordinator_step(const NavParams& p, const std::vector<RouteStep>& route, CoordinatorState& s,
-                                   const NavInputs& in);
+CoordinatorOutput coordinator_step(const NavParams& p, const std::vector<RouteStep>& route,
+                                   CoordinatorState& s, const NavInputs& in);
 
 }  // namespace s2d::nav

@@ -9,50 +9,130 @@ namespace s2d::nav {
 
 const char* to_string(CorridorPhase p) {
   switch (p) {
-    case CorridorPhase::APPROACH: return "APPROACH";
-    case CorridorPhase::YAW1: return "YAW1";
-    case CorridorPhase::PUSH: return "PUSH";
-    case CorridorPhase::YAW2: return "YAW2";
-    case CorridorPhase::INPLACE_YAW: return "INPLACE_YAW";
-    case CorridorPhase::EXIT_WALK: return "EXIT_WALK";
-    case CorridorPhase::DONE: return "DONE";
-    case CorridorPhase::FAILED: return "FAILED";
+    case CorridorPhase::APPROACH:
+      return "APPROACH";
+    case CorridorPhase::YAW1:
+      return "YAW1";
+    case CorridorPhase::PUSH:
+      return "PUSH";
+    case CorridorPhase::YAW2:
+      return "YAW2";
+    case CorridorPhase::INPLACE_YAW:
+      return "INPLACE_YAW";
+    case CorridorPhase::EXIT_WALK:
+      return "EXIT_WALK";
+    case CorridorPhase::DONE:
+      return "DONE";
+    case CorridorPhase::FAILED:
+      return "FAILED";
   }
   return "?";
+}
+
+bool yaw_closed(double remaining_rad, double rate_rps, double lead_s, double period_s) {
+  if (remaining_rad <= 0.0) return true;
+  if (rate_rps <= 0.0) return false;
+  return remaining_rad - rate_rps * lead_s <= 0.5 * rate_rps * period_s;
 }
 
 namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kHeadingGain = 1.5;         // rad/s of yaw per rad of heading error while walking
+constexpr double kCentringGain = 1.2;        // rad/s of yaw per m of left-right range difference
+constexpr double kWalkYawLimit = 0.6;        // rad/s
+constexpr double kStandYawLimit = 0.04;      // rad/s: below the turn-in-place gait switch while positioning
+constexpr double kStrafeGain = 2.0;          // m/s of strafe per m of outer-range error
+constexpr double kLateralTolerance = 0.006;  // m: at the outer-range set-point (range noise ~4 mm)
 
-void enter(CorridorState& s, CorridorPhase next, const NavInputs& in, CorridorOutput& out, const std::string& why) {
-  out.events.push_back({in.t_s, "sub_transition", fmt::format("{} -> {}: {}", to_string(s.phase), to_string(next), why)});
+void enter(CorridorState& s, CorridorPhase next, const NavInputs& in, CorridorOutput& out,
+           const std::string& why) {
+  out.events.push_back(
+      {in.t_s, "sub_transition", fmt::format("{} -> {}: {}", to_string(s.phase), to_string(next), why)});
   s.phase = next;
   s.phase_start_t_s = in.t_s;
-  s.phase_yaw_rad = imu_yaw_rad(in);
   s.phase_odom_x_m = in.sensors->odom_position_m[0];
   s.phase_odom_y_m = in.sensors->odom_position_m[1];
 }
 
-// Walking: hold the heading set-point, steer away from the nearer wall.
-SportCommand walk(const CorridorParams& p, const CorridorState& s, const NavInputs& in) {
-  const auto& r = *in.sensors;
-  double vyaw = 1.5 * (s.heading_sp_rad - imu_yaw_rad(in));
-  if (r.range_left_m < 0.5 && r.range_right_m < 0.5) vyaw += 1.2 * (r.range_left_m - r.range_right_m);
-  vyaw = std::clamp(vyaw, -0.6, 0.6);
-  return {SportCommandKind::move, p.approach_speed_mps, 0.0, vyaw};
+double hold(double heading_sp_rad, const NavInputs& in, double limit) {
+  return std::clamp(kHeadingGain * (heading_sp_rad - imu_yaw_rad(in)), -limit, limit);
 }
 
-// A yaw segment closed on integrated IMU yaw. Returns true when the angle is reached.
-bool yaw_segment(const CorridorParams& p, const CorridorState& s, const NavInputs& in, double angle_deg, double vx,
-                 CorridorOutput& out) {
-  const double turned = (imu_yaw_rad(in) - s.phase_yaw_rad) * s.turn_sign;
-  if (turned >= angle_deg * kDeg - 0.01) {
+// Walking a leg: hold the heading set-point, steer away from the nearer wall.
+SportCommand walk(double speed_mps, const CorridorState& s, const NavInputs& in) {
+  const auto& r = *in.sensors;
+  double vyaw = kHeadingGain * (s.heading_sp_rad - imu_yaw_rad(in));
+  if (r.range_left_m < 0.5 && r.range_right_m < 0.5)
+    vyaw += kCentringGain * (r.range_left_m - r.range_right_m);
+  return {SportCommandKind::move, speed_mps, 0.0, std::clamp(vyaw, -kWalkYawLimit, kWalkYawLimit)};
+}
+
+// The side the corner's opening shows on: one lateral beam past the threshold, the other on a wall.
+int opening_side(const RobotSensors& r, double threshold_m) {
+  if (r.range_right_m > threshold_m && r.range_left_m < threshold_m) return -1;
+  if (r.range_left_m > threshold_m && r.range_right_m < threshold_m) return 1;
+  return 0;
+}
+
+// A yaw segment closed on integrated IMU yaw against `target_rad` from the entry heading.
+bool yaw_segment(const CorridorParams& p, const CorridorState& s, const NavInputs& in, double target_rad,
+                 double vx, double period_s, CorridorOutput& out) {
+  const double turned = (imu_yaw_rad(in) - s.entry_yaw_rad) * s.turn_sign;
+  const double rate = in.sensors->gyro_rps[2] * s.turn_sign;
+  if (yaw_closed(target_rad - turned, rate, p.yaw_stop_lead_s, period_s)) {
     out.command = {SportCommandKind::move, vx, 0.0, 0.0};
     return true;
   }
   out.command = {SportCommandKind::move, vx, 0.0, s.turn_sign * p.yaw_rate_rps};
   return false;
+}
+
+// APPROACH: walk the leg, creep to the stop position, stand there, then start the turn.
+void approach(const CorridorParams& p, double threshold_m, CorridorState& s, const NavInputs& in,
+              CorridorOutput& out) {
+  const auto& r = *in.sensors;
+  if (s.turn_sign == 0) s.turn_sign = opening_side(r, threshold_m);
+  const bool slow = r.range_front_m < p.corner_slow_m;
+  out.command = walk(slow ? p.corner_speed_mps : p.approach_speed_mps, s, in);
+  double lateral_error = 0.0;  // m to shift towards the inside of the corner
+  if (s.turn_sign != 0) {
+    // The opening has shown: one beam looks into it, so stop steering on the ranges and hold the
+    // heading. The split turn also stands off the outer wall: the stop position of its 45 deg poses
+    // that the feasibility sweep optimizes (Section 4.3). The in-place baseline turns on the leg's
+    // line, where it walked.
+    out.command.vyaw_rps = hold(s.heading_sp_rad, in, kWalkYawLimit);
+    if (p.maneuver == CorridorManeuver::split) {
+      const double outer = s.turn_sign < 0 ? r.range_left_m : r.range_right_m;
+      lateral_error = p.corner_outer_range_m - outer;
+      const double vy = std::clamp(kStrafeGain * lateral_error, -p.strafe_speed_mps, p.strafe_speed_mps);
+      out.command.vy_mps = std::abs(lateral_error) > kLateralTolerance ? s.turn_sign * vy : 0.0;
+    }
+  }
+  if (!s.at_corner && r.range_front_m < p.corner_trigger_m) {
+    s.at_corner = true;
+    s.corner_t_s = in.t_s;
+    if (s.turn_sign == 0) s.turn_sign = r.range_left_m > r.range_right_m ? 1 : -1;
+    out.events.push_back(
+        {in.t_s, "corner_stop",
+         fmt::format("front {:.3f} m < {:.3f} m: stop, turn {} (left {:.3f} m, right {:.3f} m)",
+                     r.range_front_m, p.corner_trigger_m, s.turn_sign > 0 ? "left" : "right", r.range_left_m,
+                     r.range_right_m)});
+  }
+  if (!s.at_corner) return;
+  // Standing for the turn: no forward motion, the lateral shift finishing, the heading held gently
+  // (a larger yaw command at a standstill would switch the gait to turn-in-place).
+  out.command.vx_mps = 0.0;
+  out.command.vyaw_rps = hold(s.heading_sp_rad, in, kStandYawLimit);
+  if (out.command.vy_mps == 0.0 && std::abs(out.command.vyaw_rps) < 1e-3)
+    out.command = {SportCommandKind::stop_move, 0, 0, 0};
+  const bool placed =
+      std::abs(lateral_error) <= kLateralTolerance || in.t_s - s.corner_t_s > 4.0 * p.corner_settle_s + 2.0;
+  if (!placed || in.t_s - s.corner_t_s < p.corner_settle_s) return;
+  const auto next = p.maneuver == CorridorManeuver::split ? CorridorPhase::YAW1 : CorridorPhase::INPLACE_YAW;
+  enter(s, next, in, out,
+        fmt::format("at the stop position (front {:.3f} m, left {:.3f} m, right {:.3f} m): turning {}",
+                    r.range_front_m, r.range_left_m, r.range_right_m, s.turn_sign > 0 ? "left" : "right"));
 }
 
 }  // namespace
@@ -64,79 +144,75 @@ CorridorOutput corridor_step(const CorridorParams& p, double corridor_threshold_
   if (!s.started) {
     s.started = true;
     s.start_t_s = s.phase_start_t_s = in.t_s;
-    s.heading_sp_rad = imu_yaw_rad(in);
-    s.phase_yaw_rad = imu_yaw_rad(in);
+    s.heading_sp_rad = s.entry_yaw_rad = imu_yaw_rad(in);
+    s.phase_odom_x_m = r.odom_position_m[0];
+    s.phase_odom_y_m = r.odom_position_m[1];
   }
+  const double period = s.last_t_s >= 0.0 ? in.t_s - s.last_t_s : 0.0;
+  s.last_t_s = in.t_s;
   if (in.fresh_ranges && s.phase != CorridorPhase::EXIT_WALK)
-    s.min_lateral_range_m = std::min({s.min_lateral_range_m, double(r.range_left_m), double(r.range_right_m)});
+    s.min_lateral_range_m =
+        std::min({s.min_lateral_range_m, double(r.range_left_m), double(r.range_right_m)});
   if (in.t_s - s.start_t_s > p.timeout_s && s.phase != CorridorPhase::DONE) {
     out.command = {SportCommandKind::stop_move, 0, 0, 0};
     if (s.phase != CorridorPhase::FAILED) enter(s, CorridorPhase::FAILED, in, out, "corridor timeout");
     return out;
   }
-  const double pushed = std::hypot(r.odom_position_m[0] - s.phase_odom_x_m, r.odom_position_m[1] - s.phase_odom_y_m);
+  const double pushed =
+      std::hypot(r.odom_position_m[0] - s.phase_odom_x_m, r.odom_position_m[1] - s.phase_odom_y_m);
+  const double first = p.first_yaw_deg * kDeg;
   switch (s.phase) {
     case CorridorPhase::APPROACH:
-      out.command = walk(p, s, in);
-      if (!s.turned && p.maneuver == CorridorManeuver::split) {
-        // The corner's opening shows on one lateral beam: shift towards it, measured from the outer wall.
-        const bool open_right = r.range_right_m > corridor_threshold_m && r.range_left_m < corridor_threshold_m;
-        const bool open_left = r.range_left_m > corridor_threshold_m && r.range_right_m < corridor_threshold_m;
-        if (open_right || open_left) {
-          const double outer = open_right ? r.range_left_m : r.range_right_m;
-          const double want = s.outer_range_at_opening_m < 0 ? (s.outer_range_at_opening_m = outer) + p.corner_offset_m
-                                                             : s.outer_range_at_opening_m + p.corner_offset_m;
-          const double side = open_right ? -1.0 : 1.0;  // +vy = left
-          const double err = want - outer;
-          out.command.vy_mps = err > 0.005 ? side * p.strafe_speed_mps : 0.0;
-          out.command.vyaw_rps = std::clamp(1.5 * (s.heading_sp_rad - imu_yaw_rad(in)), -0.6, 0.6);
-        }
-      }
-      if (!s.turned && r.range_front_m < p.corner_trigger_m) {
-        s.turn_sign = r.range_left_m > r.range_right_m ? 1 : -1;
-        const auto next = p.maneuver == CorridorManeuver::split ? CorridorPhase::YAW1 : CorridorPhase::INPLACE_YAW;
-        enter(s, next, in, out,
-              fmt::format("corner: front {:.2f} m < {:.2f} m, turning {} (left {:.2f} m, right {:.2f} m)",
-                          r.range_front_m, p.corner_trigger_m, s.turn_sign > 0 ? "left" : "right", r.range_left_m,
-                          r.range_right_m));
-        out.command = {SportCommandKind::stop_move, 0, 0, 0};
-      }
+      approach(p, corridor_threshold_m, s, in, out);
       break;
     case CorridorPhase::YAW1:
-      if (yaw_segment(p, s, in, p.first_yaw_deg, p.yaw_forward_mps, out))
-        enter(s, CorridorPhase::PUSH, in, out, fmt::format("yawed {:.0f} deg", p.first_yaw_deg));
+      if (yaw_segment(p, s, in, first, p.yaw_forward_mps, period, out))
+        enter(s, CorridorPhase::PUSH, in, out,
+              fmt::format("yawed {:.1f} deg of {:.0f}",
+                          (imu_yaw_rad(in) - s.entry_yaw_rad) * s.turn_sign / kDeg, p.first_yaw_deg));
       break;
     case CorridorPhase::PUSH:
-      out.command = {SportCommandKind::move, p.push_speed_mps, 0.0, 0.0};
+      // Along the heading the first yaw aimed at: the residual turn after its closure is taken out.
+      out.command = {SportCommandKind::move, p.push_speed_mps, 0.0,
+                     hold(s.entry_yaw_rad + s.turn_sign * first, in, kWalkYawLimit)};
       if (pushed >= p.push_m) enter(s, CorridorPhase::YAW2, in, out, fmt::format("pushed {:.3f} m", pushed));
       break;
     case CorridorPhase::YAW2:
-      if (yaw_segment(p, s, in, p.second_yaw_deg, p.yaw_forward_mps, out)) {
+      if (yaw_segment(p, s, in, first + p.second_yaw_deg * kDeg, p.yaw_forward_mps, period, out)) {
         s.turned = true;
-        s.heading_sp_rad += s.turn_sign * (p.first_yaw_deg + p.second_yaw_deg) * kDeg;
-        enter(s, CorridorPhase::EXIT_WALK, in, out, fmt::format("yawed {:.0f} deg", p.second_yaw_deg));
+        s.heading_sp_rad = s.entry_yaw_rad + s.turn_sign * (p.first_yaw_deg + p.second_yaw_deg) * kDeg;
+        enter(s, CorridorPhase::EXIT_WALK, in, out,
+              fmt::format("yawed {:.1f} deg of {:.0f}",
+                          (imu_yaw_rad(in) - s.entry_yaw_rad) * s.turn_sign / kDeg,
+                          p.first_yaw_deg + p.second_yaw_deg));
       }
       break;
     case CorridorPhase::INPLACE_YAW:
-      if (yaw_segment(p, s, in, p.inplace_yaw_deg, 0.0, out)) {
+      if (yaw_segment(p, s, in, p.inplace_yaw_deg * kDeg, 0.0, period, out)) {
         s.turned = true;
-        s.heading_sp_rad += s.turn_sign * p.inplace_yaw_deg * kDeg;
-        enter(s, CorridorPhase::EXIT_WALK, in, out, fmt::format("yawed {:.0f} deg in place", p.inplace_yaw_deg));
+        s.heading_sp_rad = s.entry_yaw_rad + s.turn_sign * p.inplace_yaw_deg * kDeg;
+        enter(s, CorridorPhase::EXIT_WALK, in, out,
+              fmt::format("yawed {:.1f} deg of {:.0f} in place",
+                          (imu_yaw_rad(in) - s.entry_yaw_rad) * s.turn_sign / kDeg, p.inplace_yaw_deg));
       }
       break;
     case CorridorPhase::EXIT_WALK: {
-      out.command = walk(p, s, in);
+      out.command = walk(p.approach_speed_mps, s, in);
       if (in.fresh_ranges) {
         // Right after the turn one beam still looks down the leg just left; the exit is the
         // signature disappearing after it has been seen again in the new leg.
-        const bool signature = r.range_left_m < corridor_threshold_m && r.range_right_m < corridor_threshold_m;
+        const bool signature =
+            r.range_left_m < corridor_threshold_m && r.range_right_m < corridor_threshold_m;
         if (signature) s.walls_again = true;
         s.clear_readings = signature || !s.walls_again ? 0 : s.clear_readings + 1;
-        if (signature) s.min_lateral_range_m = std::min({s.min_lateral_range_m, double(r.range_left_m), double(r.range_right_m)});
+        if (signature)
+          s.min_lateral_range_m =
+              std::min({s.min_lateral_range_m, double(r.range_left_m), double(r.range_right_m)});
       }
       if (s.clear_readings >= p.exit_clear_readings)
         enter(s, CorridorPhase::DONE, in, out,
-              fmt::format("corridor signature gone (left {:.2f} m, right {:.2f} m)", r.range_left_m, r.range_right_m));
+              fmt::format("corridor signature gone (left {:.2f} m, right {:.2f} m)", r.range_left_m,
+                          r.range_right_m));
       break;
     }
     case CorridorPhase::DONE:

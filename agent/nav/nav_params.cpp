@@ -21,16 +21,31 @@ LoopParams parse_loop(const JsonObject& o) {
 }
 
 ObstacleParams parse_obstacle(const JsonObject& o) {
-  o.only_keys({"obstacle_trigger_m", "corridor_threshold_m", "stair_trigger_m"});
+  o.only_keys({"obstacle_trigger_m", "corridor_threshold_m", "stair_trigger_m", "stopped_speed_mps", "stop_timeout_s",
+               "equal_clearance_m"});
   return {o.number("obstacle_trigger_m", 0.05, 5.0), o.number("corridor_threshold_m", 0.05, 5.0),
-          o.number("stair_trigger_m", 0.05, 5.0)};
+          o.number("stair_trigger_m", 0.05, 5.0),    o.number("stopped_speed_mps", 0.001, 1.0),
+          o.number("stop_timeout_s", 0.0, 30.0),     o.number("equal_clearance_m", 0.0, 1.0)};
 }
 
 AvoidanceParams parse_avoidance(const JsonObject& o) {
-  o.only_keys({"arc_speed_mps", "arc_radius_m", "clear_front_m", "min_turn_deg", "max_turn_deg"});
-  AvoidanceParams a{o.number("arc_speed_mps", 0.01, kVxMax), o.number("arc_radius_m", 0.05, 10.0),
-                    o.number("clear_front_m", 0.05, 10.0), o.number("min_turn_deg", 0.0, 180.0),
-                    o.number("max_turn_deg", 1.0, 180.0)};
+  o.only_keys({"arc_speed_mps", "arc_radius_m", "clear_front_m", "min_turn_deg", "max_turn_deg", "footprint_length_m",
+               "footprint_width_m", "clearance_m", "obstacle_half_width_m", "obstacle_depth_m", "min_arc_radius_m",
+               "yaw_lead_s", "heading_gain_rps_per_rad"});
+  AvoidanceParams a{o.number("arc_speed_mps", 0.01, kVxMax),
+                    o.number("arc_radius_m", 0.05, 10.0),
+                    o.number("clear_front_m", 0.05, 10.0),
+                    o.number("min_turn_deg", 0.0, 180.0),
+                    o.number("max_turn_deg", 1.0, 180.0),
+                    o.number("footprint_length_m", 0.1, 3.0),
+                    o.number("footprint_width_m", 0.05, 3.0),
+                    o.number("clearance_m", 0.0, 1.0),
+                    o.number("obstacle_half_width_m", 0.01, 5.0),
+                    o.number("obstacle_depth_m", 0.01, 5.0),
+                    o.number("min_arc_radius_m", 0.01, 10.0),
+                    o.number("yaw_lead_s", 0.0, 2.0),
+                    o.number("heading_gain_rps_per_rad", 0.0, 50.0)};
+  if (a.min_arc_radius_m > a.arc_radius_m) o.fail("min_arc_radius_m", "must not exceed arc_radius_m");
   if (a.arc_speed_mps / a.arc_radius_m > kYawMax) o.fail("arc_radius_m", "arc needs a yaw rate above the Go2's 4 rad/s");
   if (a.max_turn_deg < a.min_turn_deg) o.fail("max_turn_deg", "must not be below min_turn_deg");
   return a;
@@ -47,20 +62,25 @@ ReacquireParams parse_reacquire(const JsonObject& o) {
 }
 
 CorridorParams parse_corridor(const JsonObject& o) {
-  o.only_keys({"maneuver", "approach_speed_mps", "corner_trigger_m", "corner_offset_m", "strafe_speed_mps", "first_yaw_deg", "push_m", "push_speed_mps",
-               "second_yaw_deg", "yaw_rate_rps", "yaw_forward_mps", "inplace_yaw_deg", "exit_clear_readings",
-               "timeout_s"});
+  o.only_keys({"maneuver", "approach_speed_mps", "corner_slow_m", "corner_speed_mps", "corner_trigger_m",
+               "corner_outer_range_m", "strafe_speed_mps", "corner_settle_s", "first_yaw_deg", "push_m",
+               "push_speed_mps", "second_yaw_deg", "yaw_rate_rps", "yaw_stop_lead_s", "yaw_forward_mps",
+               "inplace_yaw_deg", "exit_clear_readings", "timeout_s"});
   CorridorParams c;
   c.maneuver = o.one_of("maneuver", {"split", "inplace"}) == "split" ? CorridorManeuver::split : CorridorManeuver::inplace;
   c.approach_speed_mps = o.number("approach_speed_mps", 0.01, kVxMax);
   c.corner_trigger_m = o.number("corner_trigger_m", 0.05, 5.0);
-  c.corner_offset_m = o.number("corner_offset_m", 0.0, 0.5);
+  c.corner_slow_m = o.number("corner_slow_m", c.corner_trigger_m, 5.0);
+  c.corner_speed_mps = o.number("corner_speed_mps", 0.01, kVxMax);
+  c.corner_outer_range_m = o.number("corner_outer_range_m", 0.05, 5.0);
   c.strafe_speed_mps = o.number("strafe_speed_mps", 0.01, SportLimits::vy_max_mps);
+  c.corner_settle_s = o.number("corner_settle_s", 0.0, 10.0);
   c.first_yaw_deg = o.number("first_yaw_deg", 1.0, 180.0);
   c.push_m = o.number("push_m", 0.0, 2.0);
   c.push_speed_mps = o.number("push_speed_mps", 0.01, kVxMax);
   c.second_yaw_deg = o.number("second_yaw_deg", 0.0, 180.0);
   c.yaw_rate_rps = o.number("yaw_rate_rps", 0.01, kYawMax);
+  c.yaw_stop_lead_s = o.number("yaw_stop_lead_s", 0.0, 2.0);
   c.yaw_forward_mps = o.number("yaw_forward_mps", 0.0, 0.5);
   c.inplace_yaw_deg = o.number("inplace_yaw_deg", 1.0, 180.0);
   c.exit_clear_readings = o.integer("exit_clear_readings", 1, 100);

@@ -41,8 +41,12 @@ void base_update(const SimModel& m, SimState& s, double dt) {
   mean_h /= 4.0;
   const double stand = s.mode == SportMode::damping ? 0.10 : m.robot.body.standing_height_m;
   const double z_target = stand + mean_h;
-  // Walking momentum carries the body up a riser; from a standstill the legs lift it slowly.
-  const double momentum = std::clamp(std::abs(s.ground_speed_mps) / g.climb_reference_speed_mps, 0.0, 1.0);
+  // Walking momentum carries the body up a riser; from a standstill the legs lift it slowly. The
+  // lift grows with the walk's kinetic energy (speed squared), so a climb that restarts on the risers
+  // (each climb-settle burst) stays slow and stops inside the deep-pitch window, while a climb that
+  // keeps walking keeps more of its lift.
+  const double speed_ratio = std::clamp(std::abs(s.ground_speed_mps) / g.climb_reference_speed_mps, 0.0, 1.0);
+  const double momentum = speed_ratio * speed_ratio;
   const double climb_rate = g.climb_rate_mps * (g.climb_rate_at_rest_fraction + (1.0 - g.climb_rate_at_rest_fraction) * momentum);
   const double dz = std::clamp((z_target - s.z_m) * std::min(1.0, dt / 0.08), -0.6 * dt, climb_rate * dt);
   s.z_m += dz;

@@ -136,11 +136,14 @@ RobotModel load_robot_model(const std::string& path) {
   }
   {
     const auto o = top.object("contact");
-    o.only_keys({"compliance_time_s", "rotational_radius_m", "jam_depth_m"});
+    o.only_keys({"rotational_radius_m", "wall_friction", "jam_depth_m", "jam_min_yaw_rps", "jam_stall_fraction", "jam_time_s"});
     auto& c = m.contact;
-    c.compliance_time_s = o.number("compliance_time_s", 0.001, 2.0);
     c.rotational_radius_m = o.number("rotational_radius_m", 0.05, 2.0);
+    c.wall_friction = o.number("wall_friction", 0.0, 2.0);
     c.jam_depth_m = o.number("jam_depth_m", 0.005, 0.5);
+    c.jam_min_yaw_rps = o.number("jam_min_yaw_rps", 0.0, 4.0);
+    c.jam_stall_fraction = o.number("jam_stall_fraction", 0.0, 1.0);
+    c.jam_time_s = o.number("jam_time_s", 0.01, 60.0);
   }
   return m;
 }

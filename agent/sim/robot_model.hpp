@@ -97,9 +97,12 @@ struct OdometryModel {
 };
 
 struct ContactModel {
-  double compliance_time_s;
-  double rotational_radius_m;
-  double jam_depth_m;
+  double rotational_radius_m;   // legs' resistance to yaw against translation (contact.cpp)
+  double wall_friction;         // Coulomb coefficient between the robot's legs/shell and a wall
+  double jam_depth_m;           // penetration no rigid-wall step can leave: a leg is trapped
+  double jam_min_yaw_rps;       // commanded yaw rates below this never count as a wedge
+  double jam_stall_fraction;    // a yaw made below this fraction of the commanded one is stalled
+  double jam_time_s;            // stalled this long by the walls: a foot is caught, the robot falls
 };
 
 struct RobotModel {

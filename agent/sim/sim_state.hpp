@@ -94,6 +94,7 @@ struct SimState {
   bool in_contact = false;           // footprint touching a wall or the obstacle [contact]
   double penetration_m = 0.0;        // deepest penetration now [contact]
   double max_penetration_m = 0.0;    // deepest so far [contact]
+  double yaw_jam_s = 0.0;            // how long the walls have held the commanded yaw stalled, s [contact]
   bool fallen = false;               // tipped over [attitude/contact]
   std::int8_t fall_direction = 0;    // +1 forward, -1 back, +2 right, -2 left [attitude]
 

@@ -168,7 +168,8 @@ class Scheduler {
     lo.seed = t.seed;
     lo.max_duration_s = loop::default_max_duration_s(c.cell.kind);
     lo.camera = loop::kind_uses_camera(c.cell.kind);
-    lo.keep_roi_jpeg = lo.camera;  // the route follows the tape: keep what the camera saw
+    lo.keep_roi_jpeg = lo.camera;  // the route follows the tape: keep what the camera saw ...
+    lo.roi_keep_every = o_.roi_every;  // ... every n-th frame: rendering a kept ROI whole is the costly part
     loop::TrialRecord rec = loop::run_lockstep_trial(*c.world, c.params, lo, c.cell.kind);
     const loop::TrialSummary sum = loop::summarize(rec);
     db::TrialSpec spec;

@@ -23,6 +23,7 @@ struct CampaignRunOptions {
   std::string preset;       // recorded with the campaign
   std::uint64_t seed = 1;   // campaign seed: trial seeds and the order derive from it
   int jobs = 1;             // worker threads, 1 .. 64
+  int roi_every = 3;        // keep every n-th camera ROI frame in the store (the pipeline sees all)
   std::string course_file;  // empty: the shipped assets
   std::string robot_file;
   std::string base_params_file;

@@ -156,10 +156,9 @@ CorridorReport corridor_report(const db::TrialStore& store, const Study& s) {
       a.min_lateral_range_m = std::isnan(a.min_lateral_range_m)
                                   ? m.min_lateral_range_m
                                   : std::min(a.min_lateral_range_m, m.min_lateral_range_m);
-    // Timing and heading over the traversals (the ground truth's success or contact). Not
-    // CorridorMetrics::completed: in corridor isolation the coordinator goes from EXIT_WALK straight to
-    // EXIT, so the corridor never shows its DONE phase and `completed` stays false.
-    if (m.seen && traversed) {
+    // Timing and heading over the traversals the trace shows completed (the corridor segment ended
+    // after the turn) and the ground truth agrees (success or contact).
+    if (m.seen && m.completed && traversed) {
       a.corridor_times_s.push_back(m.corridor_time_s);
       a.exit_errors_deg.push_back(m.exit_heading_error_deg);
       peak[maneuver].push_back(m.peak_heading_deviation_deg);

@@ -20,6 +20,7 @@ struct CampaignOptions {
   std::string preset;
   std::optional<int> n_per_cell;
   std::optional<int> jobs;  // none: every core
+  int roi_every = 3;
   std::string seed = "1";
   std::string db;
   std::string name;
@@ -41,6 +42,8 @@ void run(const CampaignOptions& o) {
   const auto [end, ec] = std::from_chars(o.seed.data(), o.seed.data() + o.seed.size(), seed);
   if (ec != std::errc() || end != o.seed.data() + o.seed.size() || o.seed.empty())
     throw UsageError(fmt::format("--seed {}: not an integer in [0, 2^64 - 1]", o.seed));
+  if (o.roi_every < 1 || o.roi_every > 1000)
+    throw UsageError(fmt::format("--roi-every {} is outside [1, 1000]", o.roi_every));
   require_writable_target("--db", o.db);
   const auto cells = campaign::preset_cells(o.preset, o.n_per_cell);
   campaign::CampaignRunOptions ro;
@@ -49,6 +52,7 @@ void run(const CampaignOptions& o) {
   ro.preset = o.preset;
   ro.seed = seed;
   ro.jobs = o.jobs ? *o.jobs : default_jobs();
+  ro.roi_every = o.roi_every;
   if (!o.quiet) ro.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   const auto t0 = std::chrono::steady_clock::now();
   const auto r = campaign::run_campaign(cells, ro);
@@ -82,6 +86,8 @@ const CommandRegistration reg(50, [](CLI::App& app) {
                 "Campaign seed: every trial's seed and the order derive from it (default 1)")
       ->type_name("UINT");
   r->add_option("--db", o->db, "Trial store (created if missing)")->required();
+  r->add_option("--roi-every", o->roi_every,
+                "Keep every n-th camera ROI frame in the store, 1..1000 (default 3: 5 Hz of the 15 Hz camera; 1 = all)");
   r->add_option("--name", o->name, "Campaign name (default: <preset>-seed<seed>)");
   r->add_flag("--quiet", o->quiet, "No per-trial progress on stderr");
   r->callback([o] { run(*o); });

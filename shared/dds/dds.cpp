@@ -32,8 +32,14 @@ Qos::Qos(const QosProfile& p) : q_(dds_create_qos()) {
     dds_qset_reliability(q_, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
   else
     dds_qset_reliability(q_, DDS_RELIABILITY_BEST_EFFORT, 0);
+  const int depth = p.history_depth < 1 ? 1 : p.history_depth;
   dds_qset_durability(q_, p.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
-  dds_qset_history(q_, DDS_HISTORY_KEEP_LAST, p.history_depth < 1 ? 1 : p.history_depth);
+  dds_qset_history(q_, DDS_HISTORY_KEEP_LAST, depth);
+  // Without a durability-service history Cyclone keeps one sample for late joiners, whatever the
+  // writer's history depth: a late recorder would see only the last event.
+  if (p.transient_local)
+    dds_qset_durability_service(q_, 0, DDS_HISTORY_KEEP_LAST, depth, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED,
+                                DDS_LENGTH_UNLIMITED);
   if (p.liveliness_lease_ms > 0) dds_qset_liveliness(q_, DDS_LIVELINESS_AUTOMATIC, DDS_MSECS(p.liveliness_lease_ms));
 }
 

@@ -14,3 +14,8 @@ set_target_properties(s2d_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(s2d_dds STATIC ${S2D_ROOT}/shared/dds/dds.cpp)
 target_include_directories(s2d_dds PUBLIC ${S2D_ROOT})
 target_link_libraries(s2d_dds PUBLIC s2d_msgs CycloneDDS::ddsc fmt::fmt)
+
+# s2d_msg_convert: the project's records (shared/trace) <-> the rt/s2d/ wire types (s2d_convert.hpp).
+add_library(s2d_msg_convert STATIC ${CMAKE_CURRENT_SOURCE_DIR}/s2d_convert.cpp)
+target_include_directories(s2d_msg_convert PUBLIC ${S2D_ROOT})
+target_link_libraries(s2d_msg_convert PUBLIC s2d_msgs s2d_shared PRIVATE fmt::fmt)

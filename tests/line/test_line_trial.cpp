@@ -111,8 +111,10 @@ TEST(LineTrial, TheEndToEndRunFollowsTheLineToTheObstacle) {
       break;
     }
   const OnTape on = follow_truth(t, rec.truth, until);
-  // The obstacle trigger acts ~0.7 m before the box's centre; the follower gets the robot there.
-  EXPECT_GT(on.progress_m, obstacle_s - 0.9);
+  // The obstacle trigger acts obstacle_trigger_m before the box's face (the front range is measured from
+  // the body origin); the follower gets the robot there.
+  const Box& box = w.sim.course.obstacles.front();
+  EXPECT_GT(on.progress_m, obstacle_s - box.size_x_m / 2 - p.obstacle.obstacle_trigger_m - 0.05);
   EXPECT_LT(on.max_off_m, 0.12);
   const double line_end_t = until < rec.telemetry.size() ? rec.telemetry[until].t_s : 1e9;
   EXPECT_EQ(count_containing(rec.events, "sub_transition", "turn done", line_end_t),

@@ -56,7 +56,7 @@ TEST(Coordinator, FrontRangeWithAStairNextStartsTheStairTraversal) {
   h.r.range_front_m = 0.7f;
   h.tick();
   EXPECT_EQ(h.s.upper, UpperState::STAIR_TRAVERSAL);
-  EXPECT_TRUE(h.saw("LINE_FOLLOW -> STAIR_TRAVERSAL: front range 0.70 m < 0.80 m: stair encounter"));
+  EXPECT_TRUE(h.saw("LINE_FOLLOW -> STAIR_TRAVERSAL: front range 0.70 m < 0.90 m: stair encounter"));
 }
 
 TEST(Coordinator, ObstacleInOpenSpaceArcsAwayFromTheNearerSide) {
@@ -72,7 +72,39 @@ TEST(Coordinator, ObstacleInOpenSpaceArcsAwayFromTheNearerSide) {
   h.tick();
   EXPECT_EQ(h.s.upper, UpperState::AVOIDANCE);
   EXPECT_EQ(h.s.avoid_side, -1);  // more clearance on the right
-  EXPECT_TRUE(h.saw("open space (left 0.90 m, right 2.00 m): arc to the right"));
+  EXPECT_TRUE(
+      h.saw("open space (left 0.90 m, right 2.00 m, front 0.50 m at a standstill): arc to the right"));
+}
+
+TEST(Coordinator, ObstacleDetectedDecidesOnlyAtAStandstill) {
+  Harness h({RouteStep::obstacle, RouteStep::stair});
+  const auto line = line_ahead();
+  h.tick(&line);
+  h.r.range_front_m = 0.7f;
+  h.r.odom_velocity_mps[0] = 0.4f;  // still braking
+  h.tick();
+  ASSERT_EQ(h.s.upper, UpperState::OBSTACLE_DETECTED);
+  h.tick();
+  EXPECT_EQ(h.s.upper, UpperState::OBSTACLE_DETECTED);
+  EXPECT_EQ(h.out.command.kind, SportCommandKind::stop_move);
+  h.r.odom_velocity_mps[0] = 0.0f;
+  h.r.range_front_m = 0.62f;  // where it came to rest
+  h.tick();
+  EXPECT_EQ(h.s.upper, UpperState::AVOIDANCE);
+  EXPECT_DOUBLE_EQ(h.s.avoid_front_m, 0.62f);
+}
+
+TEST(Coordinator, NoObstacleTriggerWhileALineCornerIsTurned) {
+  Harness h({RouteStep::obstacle});
+  const auto line = line_ahead();
+  h.tick(&line);
+  h.s.line.mode = LineFollowMode::corner_turn;  // the beam sweeps sideways over the course
+  h.r.range_front_m = 0.5f;
+  h.tick();
+  EXPECT_EQ(h.s.upper, UpperState::LINE_FOLLOW);
+  h.s.line.mode = LineFollowMode::tracking;
+  h.tick();
+  EXPECT_EQ(h.s.upper, UpperState::OBSTACLE_DETECTED);
 }
 
 TEST(Coordinator, CorridorSignatureEntersTheNarrowCorridorManeuver) {

@@ -15,17 +15,18 @@ namespace s2d {
 struct CorridorMetrics {
   bool seen = false;
   double enter_t_s = -1.0, exit_t_s = -1.0;
-  bool completed = false;              // left the corridor walking on (not by failure/timeout)
+  bool completed = false;  // left the corridor walking the new leg (not by failure, timeout or fall)
   double corridor_time_s = 0.0;
-  double turn_deg = 0.0;               // heading change made (signed)
+  double turn_deg = 0.0;  // heading change made (signed)
   double exit_heading_error_deg = 0.0;
   double peak_heading_deviation_deg = 0.0;
   double min_lateral_range_m = 0.0;
   bool truth_available = false;
-  bool wall_contact = false;           // any footprint contact in the segment (truth)
-  double max_penetration_m = 0.0;      // deepest (truth)
+  bool wall_contact = false;       // any footprint contact in the segment (truth)
+  double max_penetration_m = 0.0;  // deepest (truth)
 };
 
-CorridorMetrics corridor_metrics(const std::vector<TelemetrySample>& telemetry, const std::vector<TruthSample>& truth);
+CorridorMetrics corridor_metrics(const std::vector<TelemetrySample>& telemetry,
+                                 const std::vector<TruthSample>& truth);
 
 }  // namespace s2d

@@ -1,0 +1,56 @@
+#include "agent/loop/coordinator_results.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "shared/math/vec2.hpp"
+
+namespace s2d::loop {
+
+void record_coordinator_results(const nav::CoordinatorState& cs, const nav::NavParams& p, TrialRecord& r) {
+  r.transitions = cs.transitions;
+  r.corridor_enter_t_s = cs.corridor_enter_t_s;
+  r.corridor_exit_t_s = cs.corridor_exit_t_s;
+  r.corridor_min_lateral_m = cs.corridor_min_lateral_m < 1e8 ? cs.corridor_min_lateral_m : -1.0;
+  r.corridor_turn_deg = cs.corridor.turn_sign * (p.corridor.maneuver == nav::CorridorManeuver::split
+                                                     ? p.corridor.first_yaw_deg + p.corridor.second_yaw_deg
+                                                     : p.corridor.inplace_yaw_deg);
+  r.arrival_rule = nav::to_string(cs.stair.arrival);
+  r.peak_events_at_arrival = cs.stair.peak_events_at_arrival;
+  r.watchdog = cs.stair.arrival == nav::ArrivalReason::watchdog;
+}
+
+void judge_line_end(const Course& course, Vec2 at, TrialRecord& r) {
+  if (course.route.empty() || course.route.back() != RouteStep::line_end || !course.track) return;
+  const Track& t = *course.track;
+  // Along and across the tape's last stretch, from its end (Track::project keeps to the laid part, so a
+  // robot that walked on past the end would be matched to another leg).
+  const Vec2 end = t.point_at(t.end_m);
+  const double heading = t.heading_at(t.end_m);
+  const Vec2 along{std::cos(heading), std::sin(heading)};
+  const Vec2 d = at - end;
+  const double progress = dot(d, along), across = std::abs(cross(along, d));
+  r.line_end_progress_m = progress;
+  // Reached: on the last stretch's line, no more than the camera's blind reach short of the end (the
+  // follower walks on ~1 s on the carried-forward line before it stops, so an overrun is expected).
+  const bool reached =
+      across < line_end_reach_m && progress >= -line_end_reach_m && progress < 3 * line_end_reach_m;
+  double off_m = 0.0;
+  const double s = reached ? t.end_m : t.project(at, &off_m);
+  if (!reached && r.finished) {
+    r.finished = false;
+    r.failed = true;
+    r.failure_mode = "line lost before the track's end";
+    // In time order (the record's events are sorted).
+    const auto pos = std::upper_bound(r.events.begin(), r.events.end(), r.duration_s,
+                                      [](double t, const TrialEvent& e) { return t < e.t_s; });
+    r.events.insert(
+        pos, {r.duration_s, "aborted",
+              fmt::format("route ended {:.2f} m along the tape ({:.2f} m off it), {:.2f} m short of its end",
+                          s, off_m, t.end_m - s)});
+  }
+}
+
+}  // namespace s2d::loop

@@ -1,0 +1,122 @@
+// Records every trial an agent runs, from DDS into the trial store (issue 5, section 4). It reads
+// rt/s2d/trial/event, rt/s2d/telemetry, rt/s2d/roi and rt/s2d/sim/truth (when a simulator publishes
+// it) on its own thread and writes each trial with the store's db::Recorder:
+//   - a trial opens on its `started` event (kind, seed and the configuration from the event's JSON)
+//     and closes as finished or aborted on its `finished` / `aborted` event, after a short grace so
+//     the iterations published just before the event still land;
+//   - if the agent goes quiet mid-trial (no telemetry, event or status naming the trial for
+//     agent_silence_s, or every telemetry and event writer gone), the trial is closed as interrupted
+//     with what arrived;
+//   - truth has no trial id: it goes to the one open trial, on that trial's time through the
+//     telemetry's (stamp_ns, t_s) pairs (truth_clock.hpp);
+//   - hostile samples (non-finite times, out-of-order stamps, oversized or malformed images, unknown
+//     trial ids) are counted and dropped, never trusted.
+// The console embeds this same class; `s2d record` is a thin command around it.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "console/dds/latency_histogram.hpp"
+#include "db/recorder.hpp"
+#include "db/records.hpp"
+
+namespace s2d::dds {
+class Participant;
+}
+
+namespace s2d::console {
+
+struct TrialRecording;
+
+struct DdsRecorderOptions {
+  std::string db_path;                   // the trial store (created if missing)
+  double agent_silence_s = 1.5;          // quiet this long mid-trial -> interrupted, s
+  double close_grace_s = 0.2;            // finished/aborted: keep taking the trial's samples this long, s
+  std::size_t max_roi_bytes = 2u << 20;  // larger ROI images are hostile
+  int max_roi_side_px = 4096;            // width or height beyond this is hostile
+  std::size_t max_pending_events = 64;   // events held for a trial whose `started` has not come
+  db::RecorderOptions recorder;          // per-trial store recorder (commit window, queues)
+  // Called on the recording thread when a trial closes (for progress displays and `s2d record`); it
+  // must not call back into the recorder.
+  std::function<void(const TrialRecording&)> on_trial_closed;
+};
+
+// Samples refused before they reach the store, by reason.
+struct HostileCounts {
+  std::int64_t non_finite_time = 0;  // t_s or the stamp NaN, infinite, negative or zero
+  std::int64_t out_of_order = 0;     // seq or t_s not increasing within the trial
+  std::int64_t oversized_image = 0;  // beyond max_roi_bytes / max_roi_side_px
+  std::int64_t malformed_image = 0;  // empty, zero-sized, not jpeg | png, or bytes not starting like it
+  std::int64_t unknown_trial = 0;    // trial_uid 0 or a trial never started
+  std::int64_t bad_start = 0;        // `started` whose configuration the store refuses
+  std::int64_t invalid_field = 0;    // a field the wire conversion refuses (e.g. an unknown upper state)
+  std::int64_t total() const {
+    return non_finite_time + out_of_order + oversized_image + malformed_image + unknown_trial + bad_start +
+           invalid_field;
+  }
+};
+
+// One trial as the recorder saw it.
+struct TrialRecording {
+  std::uint64_t trial_uid = 0;  // the agent's id of the trial
+  std::int64_t trial_id = 0;    // its id in the store
+  std::string kind;             // stair | corridor | line | e2e
+  db::TrialStatus status = db::TrialStatus::running;
+  std::string note;                     // why it ended
+  db::StreamCounts received;            // samples handed to the store's recorder
+  db::StreamCounts committed;           // rows durably in the file (at close: final)
+  db::StreamCounts dropped;             // rows the store's recorder dropped (queue full)
+  db::StreamCounts rejected;            // rows the store refused
+  std::int64_t telemetry_seq_gaps = 0;  // iterations missing by seq (lost on the wire)
+  std::int64_t frame_seq_gaps = 0;      // ROI frames missing by seq
+  std::int64_t telemetry_late = 0;      // iterations that came after a later one (recorded)
+  std::int64_t frame_late = 0;          // ROI frames that came after a later one (recorded)
+  std::string end_summary_json;         // the finished/aborted event's JSON ("" if none)
+};
+
+// Counters over the recorder's whole life.
+struct DdsRecorderStats {
+  db::StreamCounts taken;                 // valid samples taken from DDS, per stream
+  std::int64_t status_taken = 0;          // agent status samples
+  std::int64_t events_without_trial = 0;  // trial_uid 0 (accepted/rejected/estop while idle): not stored
+  std::int64_t late = 0;                  // samples of a trial already closed
+  std::int64_t truth_outside_trial = 0;   // truth while no trial (or several) was open, or before t = 0
+  HostileCounts hostile;
+  LatencySummary telemetry_latency;  // one-way, stamp_ns -> taken
+  LatencySummary roi_latency;
+  LatencySummary event_latency;
+  LatencySummary truth_latency;
+  int open_trials = 0;
+  int closed_trials = 0;
+  int telemetry_writers = 0;  // matched writers now, per topic
+  int event_writers = 0;
+  int roi_writers = 0;
+  int truth_writers = 0;
+  std::string last_error;  // the last failure to open or close a trial in the store ("" if none)
+};
+
+class DdsRecorder {
+ public:
+  // Creates the readers on `pp` (which must outlive this) and starts the recording thread. Throws
+  // ConfigError for bad options; the store itself is opened per trial.
+  DdsRecorder(const dds::Participant& pp, DdsRecorderOptions options);
+  ~DdsRecorder();  // stop()
+  DdsRecorder(const DdsRecorder&) = delete;
+  DdsRecorder& operator=(const DdsRecorder&) = delete;
+
+  // Stops the thread; open trials are closed as interrupted ("recording stopped").
+  void stop();
+
+  DdsRecorderStats stats() const;
+  std::vector<TrialRecording> trials() const;  // every trial seen, open ones with live counts, in order
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace s2d::console

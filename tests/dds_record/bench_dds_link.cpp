@@ -1,0 +1,294 @@
+// The console's DDS link under the issue's load (issue 5, section 5.3): telemetry at 500 Hz plus ROI
+// JPEGs (~20-40 kB) at 30 Hz from a separate publisher process over loopback into the DdsRecorder and
+// its SQLite file, for --duration-s (default 600 s = 10 minutes). Reports per stream the samples sent,
+// received and lost (by seq), the one-way latency p50/p99/max (stamp_ns -> taken), the rows committed
+// and the recorder process's CPU. Not a ctest test.
+//   CYCLONEDDS_URI=file://$PWD/assets/cyclonedds-loopback.xml
+//   build/tests/dds_record/bench_dds_link [--duration-s 600] [--domain 179] [--db FILE] [--keep-db]
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+#include <string>
+#include <thread>
+
+#include "console/dds/dds_recorder.hpp"
+#include "shared/dds/topics.hpp"
+#include "shared/msg/s2d_convert.hpp"
+#include "tests/dds_record/child_process.hpp"
+
+using namespace s2d;
+namespace topics = s2d::dds::topics;
+
+namespace {
+
+struct BenchConfig {
+  double duration_s = 600.0;
+  int domain = 179;
+  double telemetry_hz = 500.0;
+  double roi_hz = 30.0;
+  std::string db;
+  bool keep_db = false;
+};
+BenchConfig g_cfg;
+std::string g_self;
+
+// Eight distinct camera-like JPEGs of 20-40 kB (smooth shading plus sensor noise).
+std::vector<std::vector<std::uint8_t>> make_jpegs(int& width, int& height) {
+  width = 320;
+  height = 240;
+  std::vector<std::vector<std::uint8_t>> out;
+  std::mt19937 rng(5);
+  std::normal_distribution<float> noise(0.0f, 9.0f);
+  for (int k = 0; k < 8; ++k) {
+    cv::Mat img(height, width, CV_8UC3);
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x)
+        for (int c = 0; c < 3; ++c)
+          img.at<cv::Vec3b>(y, x)[c] =
+              cv::saturate_cast<std::uint8_t>(90 + 0.3 * x + 0.2 * y + 20 * c + 8 * k + noise(rng));
+    std::vector<std::uint8_t> jpeg;
+    for (int q = 95; q >= 30; q -= 5) {
+      cv::imencode(".jpg", img, jpeg, {cv::IMWRITE_JPEG_QUALITY, q});
+      if (jpeg.size() <= 40 * 1024) break;
+    }
+    out.push_back(std::move(jpeg));
+  }
+  return out;
+}
+
+// The publisher process: the agent's side of the link.
+int run_publisher(const BenchConfig& c) {
+  int w = 0, h = 0;
+  const auto jpegs = make_jpegs(w, h);
+  dds::Participant pp(c.domain);
+  dds::Writer<s2d_msg_Telemetry> tel(pp, s2d_msg_Telemetry_desc, topics::kTelemetry, topics::telemetry_qos());
+  dds::Writer<s2d_msg_RoiImage> roi(pp, s2d_msg_RoiImage_desc, topics::kRoi, topics::roi_qos());
+  dds::Writer<s2d_msg_TrialEvent> ev(pp, s2d_msg_TrialEvent_desc, topics::kTrialEvent,
+                                     topics::trial_event_qos());
+  while (tel.matched_readers() == 0 || roi.matched_readers() == 0 || ev.matched_readers() == 0)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  std::size_t jpeg_bytes = 0;
+  for (const auto& j : jpegs) jpeg_bytes += j.size();
+  std::cout << "ready " << jpeg_bytes / jpegs.size() << std::endl;
+  std::string go;
+  if (!std::getline(std::cin, go)) return 4;
+
+  constexpr std::uint64_t kUid = 500030;
+  auto send_event = [&](const char* kind, double t_s, const std::string& json) {
+    msg::TrialEventWire e;
+    e.trial_uid = kUid;
+    e.stamp_ns = dds::wall_clock_ns();
+    e.event = TrialEvent{t_s, kind, "bench"};
+    e.json = json;
+    ev.write(msg::to_msg(e));
+  };
+  send_event("started", 0.0, "{\"kind\":\"stair\",\"seed\":1,\"rate_hz\":500}");
+  const auto start = std::chrono::steady_clock::now();
+  const auto tel_period = std::chrono::duration<double>(1.0 / c.telemetry_hz);
+  const long n_tel = static_cast<long>(c.duration_s * c.telemetry_hz);
+  const double roi_period_s = 1.0 / c.roi_hz;
+  long roi_sent = 0, tel_sent = 0, late_ticks = 0;
+  for (long i = 0; i < n_tel; ++i) {
+    const auto due = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(tel_period * i);
+    if (std::chrono::steady_clock::now() > due + std::chrono::milliseconds(1)) ++late_ticks;
+    std::this_thread::sleep_until(due);
+    const double t_s = static_cast<double>(i) / c.telemetry_hz;
+    msg::TelemetryWire tw;
+    tw.trial_uid = kUid;
+    tw.seq = static_cast<std::uint32_t>(i);
+    tw.sample.t_s = t_s;
+    tw.sample.upper_state = UpperState::STAIR_TRAVERSAL;
+    tw.sample.imu_pitch_deg = static_cast<float>(10.0 * std::sin(t_s));
+    tw.sample.foot_force = {30, 31, 32, 33};
+    tw.sample.loop_period_s = static_cast<float>(1.0 / c.telemetry_hz);
+    tw.stamp_ns = dds::wall_clock_ns();
+    tel_sent += tel.write(msg::to_msg(tw)) ? 1 : 0;
+    if (t_s >= static_cast<double>(roi_sent) * roi_period_s) {
+      msg::RoiImageWire r;
+      r.trial_uid = kUid;
+      r.seq = static_cast<std::uint32_t>(roi_sent);
+      r.t_s = t_s;
+      r.width_px = w;
+      r.height_px = h;
+      r.encoding = "jpeg";
+      r.data = jpegs[static_cast<std::size_t>(roi_sent) % jpegs.size()];
+      r.stamp_ns = dds::wall_clock_ns();
+      roi.write(msg::to_msg(r));
+      ++roi_sent;
+    }
+  }
+  send_event("finished", static_cast<double>(n_tel) / c.telemetry_hz, "{\"success\":true}");
+  dds_wait_for_acks(ev.get(), DDS_SECS(10));
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  const double cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                       static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
+  std::cout << "sent " << tel_sent << " " << roi_sent << " " << late_ticks << " " << cpu_s << std::endl;
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  return 0;
+}
+
+double process_cpu_s() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+         static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
+}
+
+void BM_DdsLinkTelemetry500HzRoi30Hz(benchmark::State& state) {
+  const BenchConfig& c = g_cfg;
+  for (auto _ : state) {
+    std::filesystem::remove(c.db);
+    std::filesystem::remove(c.db + "-wal");
+    std::filesystem::remove(c.db + "-shm");
+    test::ChildProcess pub({g_self, "--publisher", "--domain", std::to_string(c.domain), "--duration-s",
+                            std::to_string(c.duration_s), "--telemetry-hz", std::to_string(c.telemetry_hz),
+                            "--roi-hz", std::to_string(c.roi_hz)});
+    dds::Participant pp(c.domain);
+    console::DdsRecorderOptions o;
+    o.db_path = c.db;
+    o.agent_silence_s = 5.0;
+    console::DdsRecorder rec(pp, o);
+    const auto ready = pub.read_line(std::chrono::seconds(30));
+    if (!ready || ready->rfind("ready", 0) != 0) {
+      state.SkipWithError("the publisher did not start");
+      return;
+    }
+    const double jpeg_bytes = std::stod(ready->substr(6));
+    while (rec.stats().telemetry_writers == 0 || rec.stats().roi_writers == 0 ||
+           rec.stats().event_writers == 0)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    const double cpu0 = process_cpu_s();
+    const auto t0 = std::chrono::steady_clock::now();
+    pub.write_line("go");
+    std::optional<std::string> sent;
+    while (!(sent = pub.read_line(std::chrono::seconds(5)))) {
+      if (!pub.running()) break;
+    }
+    while (rec.stats().closed_trials < 1) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu_s = process_cpu_s() - cpu0;
+    rec.stop();
+    pub.wait(std::chrono::seconds(10));
+    long tel_sent = 0, roi_sent = 0, late = 0;
+    double pub_cpu_s = 0;
+    if (sent) std::sscanf(sent->c_str(), "sent %ld %ld %ld %lf", &tel_sent, &roi_sent, &late, &pub_cpu_s);
+    const auto s = rec.stats();
+    const auto tr = rec.trials().at(0);
+    state.counters["telemetry_sent"] = static_cast<double>(tel_sent);
+    state.counters["telemetry_received"] = static_cast<double>(tr.received.telemetry);
+    state.counters["telemetry_lost"] = static_cast<double>(tel_sent - tr.received.telemetry);
+    state.counters["telemetry_seq_gaps"] = static_cast<double>(tr.telemetry_seq_gaps);
+    state.counters["roi_sent"] = static_cast<double>(roi_sent);
+    state.counters["roi_received"] = static_cast<double>(tr.received.frames);
+    state.counters["roi_lost"] = static_cast<double>(roi_sent - tr.received.frames);
+    state.counters["tel_p50_us"] = s.telemetry_latency.p50_us;
+    state.counters["tel_p99_us"] = s.telemetry_latency.p99_us;
+    state.counters["tel_max_us"] = s.telemetry_latency.max_us;
+    state.counters["roi_p50_us"] = s.roi_latency.p50_us;
+    state.counters["roi_p99_us"] = s.roi_latency.p99_us;
+    state.counters["roi_max_us"] = s.roi_latency.max_us;
+    state.counters["telemetry_late"] = static_cast<double>(tr.telemetry_late);
+    state.counters["roi_late"] = static_cast<double>(tr.frame_late);
+    state.counters["committed_telemetry"] = static_cast<double>(tr.committed.telemetry);
+    state.counters["committed_frames"] = static_cast<double>(tr.committed.frames);
+    state.counters["committed_events"] = static_cast<double>(tr.committed.events);
+    state.counters["recorder_cpu_pct"] = 100.0 * cpu_s / wall_s;
+    std::printf(
+        "\nDDS link over loopback, %.0f s (wall %.1f s), telemetry %.0f Hz + ROI %.0f Hz (JPEG %.1f kB "
+        "mean):\n"
+        "  telemetry: sent %ld, received %lld, lost %lld (seq gaps %lld); latency p50 %.0f us, p99 %.0f us, "
+        "max %.0f us\n"
+        "  ROI:       sent %ld, received %lld, lost %lld (seq gaps %lld); latency p50 %.0f us, p99 %.0f us, "
+        "max %.0f us\n"
+        "  events: received %lld; committed rows: telemetry %lld, frames %lld, events %lld; dropped "
+        "%lld/%lld\n"
+        "  arrived after a later sample (recorded): telemetry %lld, ROI %lld; hostile %lld (out of order "
+        "%lld)\n"
+        "  publisher late ticks (>1 ms) %ld; CPU: recorder process %.1f%% of a core, publisher "
+        "%.1f%%\n",
+        c.duration_s, wall_s, c.telemetry_hz, c.roi_hz, jpeg_bytes / 1000.0, tel_sent,
+        static_cast<long long>(tr.received.telemetry),
+        static_cast<long long>(tel_sent - tr.received.telemetry),
+        static_cast<long long>(tr.telemetry_seq_gaps), s.telemetry_latency.p50_us, s.telemetry_latency.p99_us,
+        s.telemetry_latency.max_us, roi_sent, static_cast<long long>(tr.received.frames),
+        static_cast<long long>(roi_sent - tr.received.frames), static_cast<long long>(tr.frame_seq_gaps),
+        s.roi_latency.p50_us, s.roi_latency.p99_us, s.roi_latency.max_us,
+        static_cast<long long>(tr.received.events), static_cast<long long>(tr.committed.telemetry),
+        static_cast<long long>(tr.committed.frames), static_cast<long long>(tr.committed.events),
+        static_cast<long long>(tr.dropped.telemetry), static_cast<long long>(tr.dropped.frames),
+        static_cast<long long>(tr.telemetry_late), static_cast<long long>(tr.frame_late),
+        static_cast<long long>(s.hostile.total()), static_cast<long long>(s.hostile.out_of_order), late,
+        100.0 * cpu_s / wall_s, 100.0 * pub_cpu_s / wall_s);
+    std::fflush(stdout);
+    if (!c.keep_db) {
+      std::filesystem::remove(c.db);
+      std::filesystem::remove(c.db + "-wal");
+      std::filesystem::remove(c.db + "-shm");
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  g_self = std::filesystem::canonical("/proc/self/exe").string();
+  g_cfg.db =
+      (std::filesystem::temp_directory_path() / ("s2d_bench_dds_link_" + std::to_string(getpid()) + ".s2d"))
+          .string();
+  bool publisher = false;
+  std::vector<char*> rest{argv[0]};
+  for (int a = 1; a < argc; ++a) {
+    const std::string k = argv[a];
+    auto value = [&]() -> std::string {
+      if (a + 1 >= argc) {
+        std::fprintf(stderr, "bench_dds_link: %s needs a value\n", k.c_str());
+        std::exit(2);
+      }
+      return argv[++a];
+    };
+    if (k == "--publisher")
+      publisher = true;
+    else if (k == "--duration-s")
+      g_cfg.duration_s = std::stod(value());
+    else if (k == "--domain")
+      g_cfg.domain = std::stoi(value());
+    else if (k == "--telemetry-hz")
+      g_cfg.telemetry_hz = std::stod(value());
+    else if (k == "--roi-hz")
+      g_cfg.roi_hz = std::stod(value());
+    else if (k == "--db")
+      g_cfg.db = value();
+    else if (k == "--keep-db")
+      g_cfg.keep_db = true;
+    else
+      rest.push_back(argv[a]);
+  }
+  if (!(g_cfg.duration_s > 0 && g_cfg.duration_s <= 86400) ||
+      !(g_cfg.telemetry_hz > 0 && g_cfg.telemetry_hz <= 10000) ||
+      !(g_cfg.roi_hz > 0 && g_cfg.roi_hz <= 1000) || g_cfg.domain < 0 || g_cfg.domain > 232) {
+    std::fprintf(stderr,
+                 "bench_dds_link: --duration-s (0, 86400], --telemetry-hz (0, 10000], --roi-hz (0, 1000], "
+                 "--domain 0..232\n");
+    return 2;
+  }
+  if (publisher) return run_publisher(g_cfg);
+  int n = static_cast<int>(rest.size());
+  benchmark::Initialize(&n, rest.data());
+  benchmark::RegisterBenchmark("BM_DdsLinkTelemetry500HzRoi30Hz", BM_DdsLinkTelemetry500HzRoi30Hz)
+      ->Iterations(1)
+      ->UseRealTime()
+      ->Unit(benchmark::kSecond);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

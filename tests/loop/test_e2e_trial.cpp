@@ -1,0 +1,81 @@
+// The full course in lockstep (Section 6.1): line -> obstacle -> corridor -> stairs on fixed seeds.
+// Checked from the ground truth and the course: the obstacle is seen by the front range, the detour
+// never touches it, the line is taken up again beyond it, and the route runs on to its EXIT.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "agent/loop/lockstep.hpp"
+#include "agent/loop/sim_world.hpp"
+#include "agent/loop/trial_summary.hpp"
+#include "shared/course/course.hpp"
+
+namespace s2d {
+namespace {
+
+bool has(const loop::TrialRecord& r, const std::string& kind, const std::string& text) {
+  for (const auto& e : r.events)
+    if (e.kind == kind && e.detail.find(text) != std::string::npos) return true;
+  return false;
+}
+
+TEST(EndToEnd, TheFullRouteAvoidsTheObstacleAndCompletes) {
+  const loop::SimWorld w = loop::load_sim_world(default_course_file(), "e2e", sim::default_robot_file());
+  const nav::NavParams p = nav::load_nav_params(nav::default_params_file());
+  ASSERT_EQ(w.sim.course.obstacles.size(), 1u);
+  const Box& box = w.sim.course.obstacles.front();
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    SCOPED_TRACE(seed);
+    loop::LockstepOptions o;
+    o.seed = seed;
+    o.max_duration_s = 150.0;
+    const loop::TrialRecord rec = loop::run_lockstep_trial(w, p, o, "e2e");
+    EXPECT_TRUE(rec.finished && !rec.failed) << rec.failure_mode;
+    EXPECT_TRUE(has(rec, "transition", "LINE_FOLLOW -> OBSTACLE_DETECTED"));
+    EXPECT_TRUE(has(rec, "transition", "OBSTACLE_DETECTED -> AVOIDANCE"));
+    EXPECT_FALSE(has(rec, "contact_begin", box.name));
+    EXPECT_TRUE(has(rec, "transition", "LINE_FOLLOW -> NARROW_CORRIDOR"));
+    EXPECT_TRUE(has(rec, "transition", "LINE_FOLLOW -> STAIR_TRAVERSAL"));
+    // The line was taken up again beyond the box (truth), before the corridor.
+    double back_on_line_x = -1;
+    for (const auto& e : rec.events)
+      if (e.kind == "transition" && e.detail.rfind("LINE_REACQUIRE -> LINE_FOLLOW", 0) == 0) {
+        for (const auto& g : rec.truth)
+          if (g.t_s >= e.t_s) {
+            back_on_line_x = g.x_m;
+            EXPECT_NEAR(g.y_m, box.center_m.y, 0.12);
+            break;
+          }
+        break;
+      }
+    EXPECT_GT(back_on_line_x, box.center_m.x + box.size_x_m / 2);
+    const nlohmann::json j = loop::to_json(loop::summarize(rec));
+    for (const char* k : {"trial",
+                          "seed",
+                          "success",
+                          "duration_s",
+                          "transitions",
+                          "failure_mode",
+                          "truth_outcome",
+                          "arrival_t_s",
+                          "arrival_rule",
+                          "min_pitch_deg",
+                          "max_nose_down_deg",
+                          "four_foot_dwell_s",
+                          "watchdog",
+                          "wall_contact",
+                          "max_penetration_m",
+                          "min_lateral_range_m",
+                          "exit_heading_error_deg",
+                          "peak_heading_deviation_deg",
+                          "corridor_time_s",
+                          "lost_line_events",
+                          "max_recovery_s",
+                          "traversal_time_s"})
+      EXPECT_TRUE(j.contains(k)) << k;
+  }
+}
+
+}  // namespace
+}  // namespace s2d

@@ -1,0 +1,122 @@
+// The rigid-wall contact model (agent/sim/contact.cpp) on the corridor's walls: a wall stops the
+// body, one wall deflects a yaw, walls on both sides wedge it, and a sustained wedge is a fall.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "tests/sim/sim_fixtures.hpp"
+
+namespace s2d {
+namespace {
+
+using test::model_at;
+using test::run_for;
+
+SportCommand move3(double vx, double vy, double vyaw) {
+  return {SportCommandKind::move, vx, vy, vyaw};
+}
+
+bool has_event(const sim::SimState& s, const std::string& kind, const std::string& text = "") {
+  return std::any_of(s.events.begin(), s.events.end(), [&](const TrialEvent& e) {
+    return e.kind == kind && e.detail.find(text) != std::string::npos;
+  });
+}
+
+// Leg 1 of the corridor: axis y = 3.5, free width 0.55 m (faces at y = 3.225 and 3.775).
+TEST(SimContact, RigidWallStopsAStrafingBody) {
+  const auto m = model_at("corridor", {3.6, 3.5}, 0);
+  sim::SimState s = sim::init_state(m, 3);
+  double deepest = 0.0;
+  run_for(m, s, 2.5, move3(0.0, 0.2, 0.0),
+          [&](const sim::SimState& x) { deepest = std::max(deepest, x.penetration_m); });
+  const double half_width = m.robot.body.footprint_width_m / 2;
+  EXPECT_NEAR(s.pose.position_m.y, 3.775 - half_width, 1e-3);  // at the wall, not through it
+  EXPECT_TRUE(s.in_contact);
+  EXPECT_LT(deepest, 1e-3);             // one step's motion at most
+  EXPECT_LT(std::abs(s.vy_mps), 0.01);  // the wall took the body's lateral speed
+  EXPECT_LT(std::abs(s.sensors.odom_velocity_mps[1]), 0.02);
+  EXPECT_FALSE(s.fallen);
+  EXPECT_TRUE(has_event(s, "contact_begin", "corridor_outer_north"));
+}
+
+TEST(SimContact, WalkingAwayFromAWallEndsTheContact) {
+  const auto m = model_at("corridor", {3.6, 3.5}, 0);
+  sim::SimState s = sim::init_state(m, 3);
+  run_for(m, s, 2.0, move3(0.0, 0.2, 0.0));
+  ASSERT_TRUE(s.in_contact);
+  run_for(m, s, 1.0, move3(0.0, -0.1, 0.0));
+  EXPECT_FALSE(s.in_contact);
+  EXPECT_TRUE(has_event(s, "contact_end"));
+}
+
+TEST(SimContact, YawWedgedBetweenTheWallsOfAStraightLegStallsAndFalls) {
+  // The 0.75 m body cannot turn across a 0.55 m leg: its ends meet both walls at once.
+  const auto m = model_at("corridor", {3.6, 3.5}, 0);
+  sim::SimState s = sim::init_state(m, 4);
+  double stalled_yaw_deg = 0.0;
+  double fall_t = -1.0;
+  run_for(m, s, 6.0, move3(0.02, 0.0, -0.5), [&](const sim::SimState& x) {
+    if (!x.fallen) stalled_yaw_deg = rad_to_deg(x.pose.yaw_rad);
+    if (x.fallen && fall_t < 0) fall_t = x.t_s;
+  });
+  EXPECT_TRUE(s.fallen);
+  EXPECT_TRUE(has_event(s, "fall", "wedged"));
+  // Stopped well short of the turn, where the diagonal spans the leg.
+  EXPECT_LT(std::abs(stalled_yaw_deg), 45.0);
+  EXPECT_GT(std::abs(stalled_yaw_deg), 5.0);
+  // The fall comes after the stall has lasted jam_time_s, not at the first touch.
+  const auto first_touch = std::find_if(s.events.begin(), s.events.end(),
+                                        [](const TrialEvent& e) { return e.kind == "contact_begin"; });
+  ASSERT_NE(first_touch, s.events.end());
+  EXPECT_GE(fall_t - first_touch->t_s, m.robot.contact.jam_time_s);
+}
+
+TEST(SimContact, OneWallDeflectsAnInPlaceYawThatThenCompletes) {
+  // At the corner, frictionless walls: the rear swings into the outer wall, which shoves the body
+  // off it; the turn goes on (slower) and completes.
+  auto m = model_at("corridor", {4.114, 3.5}, 0);
+  m.robot.contact.wall_friction = 0.0;
+  sim::SimState s = sim::init_state(m, 5);
+  bool touched = false;
+  double deepest = 0.0;
+  run_for(m, s, 7.0, move3(0.0, 0.0, -0.5), [&](const sim::SimState& x) {
+    touched = touched || x.in_contact;
+    deepest = std::max(deepest, x.penetration_m);
+  });
+  EXPECT_TRUE(touched);
+  EXPECT_FALSE(s.fallen);
+  EXPECT_LT(rad_to_deg(s.pose.yaw_rad), -85.0);
+  EXPECT_GT(std::hypot(s.pose.position_m.x - 4.114, s.pose.position_m.y - 3.5), 0.03);  // shoved
+  EXPECT_LT(deepest, 2e-3);
+}
+
+TEST(SimContact, WallFrictionLocksTheSameTurnAtTheInnerCorner) {
+  // The same turn with the shipped friction: the rear sticks to the outer wall, the body pivots
+  // about it into the inner wall's end and jams there, as a drawer pushed off its axis does.
+  const auto m = model_at("corridor", {4.114, 3.5}, 0);
+  ASSERT_GT(m.robot.contact.wall_friction, 0.0);
+  sim::SimState s = sim::init_state(m, 5);
+  run_for(m, s, 7.0, move3(0.0, 0.0, -0.5));
+  EXPECT_TRUE(s.fallen);
+  EXPECT_TRUE(has_event(s, "fall", "wedged"));
+  EXPECT_GT(rad_to_deg(s.pose.yaw_rad), -80.0);  // the turn did not get round
+}
+
+TEST(SimContact, SplitTurnPosesAtTheStopPositionClearTheWalls) {
+  // The 45 deg pose at the stop position the split maneuver stands at (params.json: front range
+  // 0.46 m, outer range 0.35 m): yawing there touches nothing.
+  const auto m = model_at("corridor", {4.575 - 0.46, 3.775 - 0.35}, 0);
+  sim::SimState s = sim::init_state(m, 6);
+  bool touched = false;
+  run_for(m, s, 2.4, move3(0.02, 0.0, -0.5), [&](const sim::SimState& x) {
+    if (rad_to_deg(x.pose.yaw_rad) > -45.0) touched = touched || x.in_contact;
+  });
+  EXPECT_LT(rad_to_deg(s.pose.yaw_rad), -45.0);
+  EXPECT_FALSE(touched);
+  EXPECT_FALSE(s.fallen);
+}
+
+}  // namespace
+}  // namespace s2d
