@@ -47,7 +47,8 @@ void base_update(const SimModel& m, SimState& s, double dt) {
   // keeps walking keeps more of its lift.
   const double speed_ratio = std::clamp(std::abs(s.ground_speed_mps) / g.climb_reference_speed_mps, 0.0, 1.0);
   const double momentum = speed_ratio * speed_ratio;
-  const double climb_rate = g.climb_rate_mps * (g.climb_rate_at_rest_fraction + (1.0 - g.climb_rate_at_rest_fraction) * momentum);
+  const double climb_rate =
+      g.climb_rate_mps * (g.climb_rate_at_rest_fraction + (1.0 - g.climb_rate_at_rest_fraction) * momentum);
   const double dz = std::clamp((z_target - s.z_m) * std::min(1.0, dt / 0.08), -0.6 * dt, climb_rate * dt);
   s.z_m += dz;
   const double deficit = z_target - s.z_m;
@@ -55,7 +56,8 @@ void base_update(const SimModel& m, SimState& s, double dt) {
   // Climbing across a steep foot plane the legs are near their reach limits (front legs folded,
   // rear legs at full extension) and the stride shrinks; walking down it, gravity does the work.
   const double slope_deg = rad_to_deg(std::max(0.0, -s.plane_pitch_rad));
-  const double stride = 1.0 - std::max(0.0, slope_deg - g.free_slope_deg) / (g.stall_slope_deg - g.free_slope_deg);
+  const double stride =
+      1.0 - std::max(0.0, slope_deg - g.free_slope_deg) / (g.stall_slope_deg - g.free_slope_deg);
   s.stall_fraction = std::clamp(std::min(lift, stride), g.stall_min_speed_fraction, 1.0);
 
   s.ground_speed_mps = s.vx_mps * s.stall_fraction;
@@ -64,8 +66,8 @@ void base_update(const SimModel& m, SimState& s, double dt) {
   s.pose.position_m = s.pose.position_m + dt * v_world;
 
   // Leg odometry: the body's motion with a scale error, integrated along the reported heading.
-  const Vec2 v_odom = rotate({s.ground_speed_mps * s.odom_scale, s.vy_mps * s.stall_fraction * s.odom_scale},
-                             s.est_yaw_rad);
+  const Vec2 v_odom =
+      rotate({s.ground_speed_mps * s.odom_scale, s.vy_mps * s.stall_fraction * s.odom_scale}, s.est_yaw_rad);
   s.odom_m = s.odom_m + dt * v_odom;
 }
 
