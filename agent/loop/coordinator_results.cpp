@@ -53,4 +53,35 @@ void judge_line_end(const Course& course, Vec2 at, TrialRecord& r) {
   }
 }
 
+TelemetrySample telemetry_sample(double t, const nav::CoordinatorState& cs, const nav::CoordinatorOutput& out,
+                             const RobotSensors& sensors, const SportCommand& in_force, double period_s) {
+  TelemetrySample ts;
+  ts.t_s = t;
+  ts.upper_state = cs.upper;
+  ts.sub_state = out.sub_state;
+  ts.imu_roll_deg = static_cast<float>(sensors.imu_rpy_rad[0] * 57.29577951308232);
+  ts.imu_pitch_deg = static_cast<float>(sensors.imu_rpy_rad[1] * 57.29577951308232);
+  ts.imu_yaw_deg = static_cast<float>(sensors.imu_rpy_rad[2] * 57.29577951308232);
+  ts.gyro_x_rps = sensors.gyro_rps[0];
+  ts.gyro_y_rps = sensors.gyro_rps[1];
+  ts.gyro_z_rps = sensors.gyro_rps[2];
+  ts.foot_force = sensors.foot_force;
+  ts.range_front_m = sensors.range_front_m;
+  ts.range_left_m = sensors.range_left_m;
+  ts.range_right_m = sensors.range_right_m;
+  ts.odom_x_m = sensors.odom_position_m[0];
+  ts.odom_y_m = sensors.odom_position_m[1];
+  ts.cmd_vx_mps = static_cast<float>(in_force.vx_mps);
+  ts.cmd_vy_mps = static_cast<float>(in_force.vy_mps);
+  ts.cmd_vyaw_rps = static_cast<float>(in_force.vyaw_rps);
+  ts.loop_period_s = static_cast<float>(period_s);
+  ts.line_offset_m = out.line_offset;
+  ts.line_slope = out.line_slope;
+  ts.line_valid = out.line_valid ? 1 : 0;
+  ts.stair_min_pitch_deg = static_cast<float>(cs.stair.min_pitch_deg);
+  ts.stair_margin_deg = static_cast<float>(cs.stair.margin_deg);
+  ts.stair_peak_events = static_cast<std::uint8_t>(std::min(cs.stair.peak_events, 255));
+  return ts;
+}
+
 }  // namespace s2d::loop

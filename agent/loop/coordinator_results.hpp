@@ -10,6 +10,11 @@ namespace s2d::loop {
 
 void record_coordinator_results(const nav::CoordinatorState& cs, const nav::NavParams& p, TrialRecord& r);
 
+// One loop iteration's telemetry: what the coordinator saw (sensors), decided (its state and output)
+// and sent (`command`, after any safety override), with the measured loop period.
+TelemetrySample telemetry_sample(double t_s, const nav::CoordinatorState& cs, const nav::CoordinatorOutput& out,
+                                 const RobotSensors& sensors, const SportCommand& command, double period_s);
+
 // Judges a route that ends at the end of the tape (the line isolation trial) against the course:
 // the coordinator ends such a route on any final loss of the line, so the ground-truth position at
 // EXIT must have reached the track's end (`track.end_m`, within `line_end_reach_m`). Sets

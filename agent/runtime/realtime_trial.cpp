@@ -13,8 +13,6 @@
 namespace s2d::runtime {
 namespace {
 
-constexpr double kRad2Deg = 57.29577951308232;
-
 // The failure_mode tag of a supervisor abort (the full reason travels in the event's detail).
 std::string abort_tag(const std::string& reason) {
   if (reason.rfind("e-stop", 0) == 0) return "estop";
@@ -24,36 +22,6 @@ std::string abort_tag(const std::string& reason) {
   return "aborted";
 }
 
-TelemetrySample telemetry_of(double t, const nav::CoordinatorState& cs, const nav::CoordinatorOutput& out,
-                             const RobotSensors& sensors, const SportCommand& in_force, double period_s) {
-  TelemetrySample ts;
-  ts.t_s = t;
-  ts.upper_state = cs.upper;
-  ts.sub_state = out.sub_state;
-  ts.imu_roll_deg = static_cast<float>(sensors.imu_rpy_rad[0] * kRad2Deg);
-  ts.imu_pitch_deg = static_cast<float>(sensors.imu_rpy_rad[1] * kRad2Deg);
-  ts.imu_yaw_deg = static_cast<float>(sensors.imu_rpy_rad[2] * kRad2Deg);
-  ts.gyro_x_rps = sensors.gyro_rps[0];
-  ts.gyro_y_rps = sensors.gyro_rps[1];
-  ts.gyro_z_rps = sensors.gyro_rps[2];
-  ts.foot_force = sensors.foot_force;
-  ts.range_front_m = sensors.range_front_m;
-  ts.range_left_m = sensors.range_left_m;
-  ts.range_right_m = sensors.range_right_m;
-  ts.odom_x_m = sensors.odom_position_m[0];
-  ts.odom_y_m = sensors.odom_position_m[1];
-  ts.cmd_vx_mps = static_cast<float>(in_force.vx_mps);
-  ts.cmd_vy_mps = static_cast<float>(in_force.vy_mps);
-  ts.cmd_vyaw_rps = static_cast<float>(in_force.vyaw_rps);
-  ts.loop_period_s = static_cast<float>(period_s);
-  ts.line_offset_m = out.line_offset;
-  ts.line_slope = out.line_slope;
-  ts.line_valid = out.line_valid ? 1 : 0;
-  ts.stair_min_pitch_deg = static_cast<float>(cs.stair.min_pitch_deg);
-  ts.stair_margin_deg = static_cast<float>(cs.stair.margin_deg);
-  ts.stair_peak_events = static_cast<std::uint8_t>(std::min(cs.stair.peak_events, 255));
-  return ts;
-}
 
 }  // namespace
 
@@ -204,7 +172,7 @@ void RealtimeTrial::control_loop() {
     if (so.note && (notes++ < 5 || notes % 100 == 0))
       emit({t, "info", fmt::format("command checked: {} ({} so far)", *so.note, notes)});
 
-    const TelemetrySample ts = telemetry_of(t, cs, out, snap.sensors, sup.in_force, period_s);
+    const TelemetrySample ts = loop::telemetry_sample(t, cs, out, snap.sensors, sup.in_force, period_s);
     record_.telemetry.push_back(ts);
     sink_.telemetry({cfg_.trial_uid, seq++, 0, ts});
     if (auto truth = backend_.truth()) {
@@ -246,6 +214,10 @@ void RealtimeTrial::control_loop() {
     std::this_thread::sleep_until(next);
   }
   backend_.send(SportCommand{});  // the trial is over: the robot holds
+  // No camera frame after the trial's end: the summary's camera_frames then counts every ROI sent.
+  // (join() finds the camera thread already joined: it joins this loop thread first.)
+  camera_running_ = false;
+  if (camera_thread_.joinable()) camera_thread_.join();
 
   loop::TrialRecord& r = record_;
   std::stable_sort(r.events.begin(), r.events.end(),
