@@ -6,6 +6,7 @@
 #include <chrono>
 #include <ctime>
 #include <future>
+#include <span>
 #include <thread>
 
 #include "db/recorder_queues.hpp"
@@ -78,46 +79,80 @@ struct Recorder::State {
   std::string error;  // the writer's failure, if any
 
   void run(std::promise<std::int64_t>& started);
-  void commit(const sql::Connection& c, WriterStatements& st, RecorderBatch& batch,
-              const StreamCounts& dropped, bool final_commit);
+  // Writes one batch and the counters, and commits; the last commit of the recording also ends the trial.
+  void write_batch(const sql::Connection& c, WriterStatements& st, const RecorderBatch& batch,
+                   const StreamCounts& dropped, bool final_commit);
 };
 
-void Recorder::State::commit(const sql::Connection& c, WriterStatements& st, RecorderBatch& batch,
-                             const StreamCounts& dropped, bool final_commit) {
+void Recorder::State::write_batch(const sql::Connection& c, WriterStatements& st, const RecorderBatch& batch,
+                                  const StreamCounts& dropped, bool final_commit) {
   RecorderProgress next;
   {
     std::lock_guard lock(queues.m);
     next = progress;
   }
-  st.begin.run();
-  try {
-    // A refused row (duplicate or NaN time) fails only its own statement; the batch goes on.
-    for (const auto& s : batch.telemetry) {
-      ++(refused(st.telemetry.insert(trial_id, s)) ? next.rejected : next.committed).telemetry;
-    }
-    for (const auto& s : batch.truth)
-      ++(refused(st.truth.insert(trial_id, s)) ? next.rejected : next.committed).truth;
-    for (const auto& e : batch.events)
-      ++(refused(st.events.insert(trial_id, e)) ? next.rejected : next.committed).events;
-    for (const auto& f : batch.frames)
-      ++(refused(st.frames.insert(trial_id, f)) ? next.rejected : next.committed).frames;
-    next.dropped = dropped;
+  next.dropped = dropped;
+  const auto interval = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(options.commit_interval_s));
+  auto opened_at = std::chrono::steady_clock::now();
+  bool open = false;
+  auto begin = [&] {
+    st.begin.run();
+    open = true;
+    opened_at = std::chrono::steady_clock::now();
+  };
+  // The counters go into the same transaction as the rows they count.
+  auto commit = [&](bool last) {
     st.counts.write(trial_id, next.committed, next.dropped, next.rejected);
-    if (final_commit)
+    if (last && final_commit)
       rows::end_trial(c, trial_id, end_status, end_note,
                       end_status == TrialStatus::interrupted ? std::optional<std::int64_t>() : now_utc_ns());
     st.commit.run();
+    open = false;
+    ++next.commits;
+    next.writer_cpu_s = thread_cpu_s();
+    {
+      std::lock_guard lock(queues.m);
+      progress = next;
+    }
+    if (options.on_commit) options.on_commit(next);
+  };
+  // A batch that took longer than the interval to queue (a flood the writer fell behind) is committed
+  // in several transactions, so that no transaction stays open longer than about the interval: the
+  // window a crash can lose stays bounded by time, not by how far the writer fell behind.
+  auto commit_if_due = [&] {
+    if (std::chrono::steady_clock::now() - opened_at < interval) return;
+    commit(false);
+    begin();
+  };
+  // A refused row (duplicate or NaN time) fails only its own statement; the batch goes on.
+  auto samples = [&](auto& insert, const auto& rows, std::int64_t& committed, std::int64_t& rejected) {
+    for (std::size_t i = 0; i < rows.size(); i += kRowsBetweenClockChecks) {
+      commit_if_due();
+      const std::size_t n = std::min(kRowsBetweenClockChecks, rows.size() - i);
+      const auto n_refused =
+          static_cast<std::int64_t>(insert.insert_all(trial_id, std::span(rows).subspan(i, n)));
+      rejected += n_refused;
+      committed += static_cast<std::int64_t>(n) - n_refused;
+    }
+  };
+  auto one_by_one = [&](auto& insert, const auto& rows, std::int64_t& committed, std::int64_t& rejected) {
+    for (const auto& row : rows) {
+      commit_if_due();
+      ++(refused(insert.insert(trial_id, row)) ? rejected : committed);
+    }
+  };
+  try {
+    begin();
+    samples(st.telemetry, batch.telemetry, next.committed.telemetry, next.rejected.telemetry);
+    samples(st.truth, batch.truth, next.committed.truth, next.rejected.truth);
+    one_by_one(st.events, batch.events, next.committed.events, next.rejected.events);
+    one_by_one(st.frames, batch.frames, next.committed.frames, next.rejected.frames);
+    commit(true);
   } catch (...) {
-    sqlite3_exec(c.get(), "ROLLBACK", nullptr, nullptr, nullptr);
+    if (open) sqlite3_exec(c.get(), "ROLLBACK", nullptr, nullptr, nullptr);
     throw;
   }
-  ++next.commits;
-  next.writer_cpu_s = thread_cpu_s();
-  {
-    std::lock_guard lock(queues.m);
-    progress = next;
-  }
-  if (options.on_commit) options.on_commit(next);
 }
 
 void Recorder::State::run(std::promise<std::int64_t>& started) {
@@ -162,7 +197,7 @@ void Recorder::State::run(std::promise<std::int64_t>& started) {
           dropped.telemetry != dropped_committed.telemetry || dropped.truth != dropped_committed.truth ||
           dropped.events != dropped_committed.events || dropped.frames != dropped_committed.frames;
       if (batch.size() > 0 || drops_changed || stopping) {
-        commit(c, st, batch, dropped, stopping);
+        write_batch(c, st, batch, dropped, stopping);
         dropped_committed = dropped;
       }
       batch.clear();
@@ -243,7 +278,8 @@ bool Recorder::record(RoiFrame frame) {
 RecorderProgress Recorder::finish(TrialStatus status, const std::string& note) {
   // interrupted: the producer vanished mid-trial (e.g. the agent's DDS writers are gone); the
   // recording keeps what arrived and, like a crashed recorder's trial, has no end time.
-  if (status == TrialStatus::running) throw ConfigError("a recording ends as finished, aborted or interrupted");
+  if (status == TrialStatus::running)
+    throw ConfigError("a recording ends as finished, aborted or interrupted");
   if (!state_->writer.joinable())
     throw StoreError(fmt::format("{}: recording already finished", state_->path));
   {

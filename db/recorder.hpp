@@ -1,11 +1,12 @@
 // Records one trial into the store while it runs. The producer (the loop driver, the simulator) calls
 // record() from its own thread; a single writer thread owns the SQLite connection and commits what has
-// queued as one transaction at least every commit_interval_s, and earlier when batch_rows are waiting
-// (WAL, synchronous=NORMAL, prepared statements). Each stream has its own bounded queue: when a queue is
-// full the new row is dropped and counted, never blocking the control loop. Row, drop and reject
-// counters are written with the trial in every commit, so they survive a crash along with the rows.
-// If the process dies, at most the rows of the last commit window are lost; the trial stays 'running'
-// in the file until a TrialStore opens it for writing and marks it 'interrupted'.
+// queued at least every commit_interval_s, and earlier when batch_rows are waiting (WAL,
+// synchronous=NORMAL, prepared multi-row statements); a backlog that takes longer than the interval to
+// write is split into transactions of about the interval. Each stream has its own bounded queue: when a queue
+// is full the new row is dropped and counted, never blocking the control loop. Row, drop and reject counters
+// are written with the trial in every commit, so they survive a crash along with the rows. If the process
+// dies, at most the rows of the last commit window are lost; the trial stays 'running' in the file until a
+// TrialStore opens it for writing and marks it 'interrupted'.
 #pragma once
 #include <cstddef>
 #include <cstdint>

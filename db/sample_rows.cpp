@@ -7,14 +7,19 @@
 namespace s2d::db::rows {
 namespace {
 
+// INSERT of one row, or `INSERT OR IGNORE` of `n_rows` rows: "... VALUES (?, ?, ...), (?, ?, ...)".
 template <class Sample>
-std::string insert_sql(const char* table, std::span<const TraceColumn<Sample>> columns) {
-  std::string names = "trial_id", params = "?";
+std::string insert_sql(const char* table, std::span<const TraceColumn<Sample>> columns, std::size_t n_rows) {
+  std::string names = "trial_id", row = "(?";
   for (const auto& col : columns) {
     names += fmt::format(", {}", col.name);
-    params += ", ?";
+    row += ", ?";
   }
-  return fmt::format("INSERT INTO {} ({}) VALUES ({})", table, names, params);
+  row += ")";
+  std::string sql =
+      fmt::format("INSERT {}INTO {} ({}) VALUES {}", n_rows > 1 ? "OR IGNORE " : "", table, names, row);
+  for (std::size_t i = 1; i < n_rows; ++i) sql += ", " + row;
+  return sql;
 }
 
 template <class Sample>
@@ -62,14 +67,14 @@ std::vector<Sample> read_samples(const sql::Connection& c, const char* table,
 template <class Sample>
 SampleInsert<Sample>::SampleInsert(const sql::Connection& c, const char* table,
                                    std::span<const TraceColumn<Sample>> columns)
-    : columns_(columns), st_(c, insert_sql(table, columns)) {}
+    : c_(&c), table_(table), columns_(columns), st_(c, insert_sql(table, columns, 1)) {}
 
 template <class Sample>
-int SampleInsert<Sample>::insert(std::int64_t trial_id, const Sample& s, const std::vector<bool>* present) {
-  sqlite3_stmt* st = st_.get();
-  sqlite3_bind_int64(st, 1, trial_id);
+void SampleInsert<Sample>::bind_row(sqlite3_stmt* st, int first_param, std::int64_t trial_id, const Sample& s,
+                                    const std::vector<bool>* present) const {
+  sqlite3_bind_int64(st, first_param, trial_id);
   for (std::size_t i = 0; i < columns_.size(); ++i) {
-    const int p = static_cast<int>(i) + 2;
+    const int p = first_param + 1 + static_cast<int>(i);
     if (present && !(*present)[i]) {
       sqlite3_bind_null(st, p);
       continue;
@@ -81,10 +86,41 @@ int SampleInsert<Sample>::insert(std::int64_t trial_id, const Sample& s, const s
       sqlite3_bind_int64(st, p, static_cast<std::int64_t>(v));
     }
   }
+}
+
+template <class Sample>
+int SampleInsert<Sample>::insert(std::int64_t trial_id, const Sample& s, const std::vector<bool>* present) {
+  sqlite3_stmt* st = st_.get();
+  bind_row(st, 1, trial_id, s, present);
   int rc = sqlite3_step(st);
   sqlite3_reset(st);
   if (rc != SQLITE_DONE && (rc & 0xff) != SQLITE_CONSTRAINT) st_.fail(rc);
   return rc;
+}
+
+template <class Sample>
+std::size_t SampleInsert<Sample>::insert_rows(std::optional<sql::Statement>& st, std::size_t k,
+                                              std::int64_t trial_id, const Sample* rows) {
+  if (!st) st.emplace(*c_, insert_sql(table_, columns_, k));
+  const int params_per_row = static_cast<int>(columns_.size()) + 1;
+  for (std::size_t j = 0; j < k; ++j)
+    bind_row(st->get(), 1 + static_cast<int>(j) * params_per_row, trial_id, rows[j], nullptr);
+  const int rc = sqlite3_step(st->get());
+  sqlite3_reset(st->get());
+  if (rc != SQLITE_DONE) st->fail(rc);
+  return k - static_cast<std::size_t>(sqlite3_changes(c_->get()));
+}
+
+template <class Sample>
+std::size_t SampleInsert<Sample>::insert_all(std::int64_t trial_id, std::span<const Sample> rows) {
+  std::size_t refused = 0;
+  std::size_t i = 0;
+  for (; i + kRowsPerStatement <= rows.size(); i += kRowsPerStatement)
+    refused += insert_rows(many_, kRowsPerStatement, trial_id, &rows[i]);
+  for (; i + kRowsPerSmallStatement <= rows.size(); i += kRowsPerSmallStatement)
+    refused += insert_rows(few_, kRowsPerSmallStatement, trial_id, &rows[i]);
+  for (; i < rows.size(); ++i) refused += insert(trial_id, rows[i]) != SQLITE_DONE ? 1 : 0;
+  return refused;
 }
 
 template class SampleInsert<TelemetrySample>;

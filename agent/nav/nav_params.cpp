@@ -89,7 +89,7 @@ CorridorParams parse_corridor(const JsonObject& o) {
 }
 
 StairParams parse_stair(const JsonObject& o) {
-  o.only_keys({"cadence", "climb_speed_mps", "burst_s", "stop_s", "settle_delay_s", "pitch_deep_deg",
+  o.only_keys({"cadence", "climb_speed_mps", "burst_s", "stop_s", "settle_delay_s", "pitch_filter_weight", "pitch_deep_deg",
                "recovery_margin_deg", "min_climb_s", "stuck_window_s", "stuck_displacement_m", "stuck_speed_mps",
                "watchdog_s", "peak_hysteresis_deg", "arrival_rule", "absolute_arrival_pitch_deg", "four_foot_gate",
                "four_foot_gate_s", "contact_threshold", "summit_stop_s", "summit_back_m", "summit_shift_level_deg",
@@ -102,6 +102,7 @@ StairParams parse_stair(const JsonObject& o) {
   s.stop_s = o.number("stop_s", 0.05, 30.0);
   s.settle_delay_s = o.number("settle_delay_s", 0.0, 30.0);
   if (s.settle_delay_s >= s.stop_s) o.fail("settle_delay_s", "must be shorter than stop_s, or no sample is ever settled");
+  s.pitch_filter_weight = o.number("pitch_filter_weight", 0.01, 1.0);
   s.pitch_deep_deg = o.number("pitch_deep_deg", -89.0, 0.0);
   s.recovery_margin_deg = o.number("recovery_margin_deg", 0.1, 89.0);
   s.min_climb_s = o.number("min_climb_s", 0.0, 600.0);

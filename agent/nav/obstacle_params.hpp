@@ -58,8 +58,8 @@ struct CorridorParams {
   double approach_speed_mps = 0.20;   // walking the corridor legs
   double corner_slow_m = 0.70;        // front range below this: walk on at corner_speed_mps
   double corner_speed_mps = 0.06;     // creeping up to the stop position
-  double corner_trigger_m = 0.475;    // front range below this (at corner_speed_mps): stop for the turn
-  double corner_outer_range_m = 0.35; // outer-wall range to stand at for the turn (once the opening shows)
+  double corner_trigger_m = 0.50;     // front range below this (at corner_speed_mps): stop for the turn
+  double corner_outer_range_m = 0.357; // outer-wall range to stand at for the turn (once the opening shows)
   double strafe_speed_mps = 0.12;     // top lateral speed of that shift
   double corner_settle_s = 0.4;       // standing at the stop position at least this long before turning
   double first_yaw_deg = 45.0;        // Table 2

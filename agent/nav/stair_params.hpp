@@ -21,6 +21,7 @@ struct StairParams {
   double burst_s = 1.0;                    // climb burst (Table 2)
   double stop_s = 2.0;                     // stop between bursts (Table 2)
   double settle_delay_s = 0.8;             // into a stop before a sample counts as settled
+  double pitch_filter_weight = 1.0;        // weight of the newest IMU pitch in the per-iteration low-pass the rule reads (1 = raw)
   double pitch_deep_deg = -24.5;           // PITCH_DEEP (Table 2)
   double recovery_margin_deg = 12.0;       // PITCH_RECOVERY: 12 deployed, 16 in the ablation (Table 2)
   double min_climb_s = 2.0;                // minimum climb time before arrival (Table 2)

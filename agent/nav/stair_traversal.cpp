@@ -11,35 +11,53 @@ namespace s2d::nav {
 
 const char* to_string(StairPhase p) {
   switch (p) {
-    case StairPhase::UP: return "UP";
-    case StairPhase::SUMMIT_STOP: return "SUMMIT_STOP";
-    case StairPhase::SUMMIT_BACK: return "SUMMIT_BACK";
-    case StairPhase::SUMMIT_STOP2: return "SUMMIT_STOP2";
-    case StairPhase::SUMMIT_SHIFT: return "SUMMIT_SHIFT";
-    case StairPhase::SUMMIT_TURN: return "SUMMIT_TURN";
-    case StairPhase::DOWN: return "DOWN";
-    case StairPhase::EXIT: return "EXIT";
+    case StairPhase::UP:
+      return "UP";
+    case StairPhase::SUMMIT_STOP:
+      return "SUMMIT_STOP";
+    case StairPhase::SUMMIT_BACK:
+      return "SUMMIT_BACK";
+    case StairPhase::SUMMIT_STOP2:
+      return "SUMMIT_STOP2";
+    case StairPhase::SUMMIT_SHIFT:
+      return "SUMMIT_SHIFT";
+    case StairPhase::SUMMIT_TURN:
+      return "SUMMIT_TURN";
+    case StairPhase::DOWN:
+      return "DOWN";
+    case StairPhase::EXIT:
+      return "EXIT";
   }
   return "?";
 }
 
 const char* to_string(ArrivalReason r) {
   switch (r) {
-    case ArrivalReason::none: return "none";
-    case ArrivalReason::relative: return "relative";
-    case ArrivalReason::absolute: return "absolute";
-    case ArrivalReason::watchdog: return "watchdog";
+    case ArrivalReason::none:
+      return "none";
+    case ArrivalReason::relative:
+      return "relative";
+    case ArrivalReason::absolute:
+      return "absolute";
+    case ArrivalReason::watchdog:
+      return "watchdog";
   }
   return "?";
 }
 
 namespace {
 
-SportCommand move(double vx, double vyaw = 0.0) { return {SportCommandKind::move, vx, 0.0, vyaw}; }
-SportCommand stop() { return {SportCommandKind::stop_move, 0.0, 0.0, 0.0}; }
+SportCommand move(double vx, double vyaw = 0.0) {
+  return {SportCommandKind::move, vx, 0.0, vyaw};
+}
+SportCommand stop() {
+  return {SportCommandKind::stop_move, 0.0, 0.0, 0.0};
+}
 
-void enter(StairState& s, StairPhase next, const StairInputs& in, double t, StairOutput& out, const std::string& why) {
-  out.events.push_back({t, "sub_transition", fmt::format("{} -> {}: {}", to_string(s.phase), to_string(next), why)});
+void enter(StairState& s, StairPhase next, const StairInputs& in, double t, StairOutput& out,
+           const std::string& why) {
+  out.events.push_back(
+      {t, "sub_transition", fmt::format("{} -> {}: {}", to_string(s.phase), to_string(next), why)});
   s.phase = next;
   s.phase_start_t_s = t;
   s.phase_odom_x_m = in.odom_x_m;
@@ -52,7 +70,8 @@ double travelled(const StairState& s, const StairInputs& in) {
 }
 
 // Stuck guard: planar displacement during the last stuck_window_s of climbing time.
-void stuck_update(const StairParams& p, StairState& s, const StairInputs& in, double dt, double t, StairOutput& out) {
+void stuck_update(const StairParams& p, StairState& s, const StairInputs& in, double dt, double t,
+                  StairOutput& out) {
   s.climbing_time_s += dt;
   s.climb_track.push_back({s.climbing_time_s, in.odom_x_m, in.odom_y_m});
   while (s.climb_track.size() > 2 && s.climb_track[1][0] <= s.climbing_time_s - p.stuck_window_s)
@@ -63,13 +82,16 @@ void stuck_update(const StairParams& p, StairState& s, const StairInputs& in, do
   const bool stuck = moved < p.stuck_displacement_m;
   if (stuck && !s.stuck) {
     ++s.stuck_events;
-    out.events.push_back({t, "info", fmt::format("stair stuck guard: {:.3f} m in {:.1f} s of climbing, climb velocity "
-                                                 "raised to {:.2f} m/s", moved, p.stuck_window_s, p.stuck_speed_mps)});
+    out.events.push_back({t, "info",
+                          fmt::format("stair stuck guard: {:.3f} m in {:.1f} s of climbing, climb velocity "
+                                      "raised to {:.2f} m/s",
+                                      moved, p.stuck_window_s, p.stuck_speed_mps)});
   }
   s.stuck = stuck;
 }
 
-void up_step(const StairParams& p, StairState& s, const StairInputs& in, double t, double dt, StairOutput& out) {
+void up_step(const StairParams& p, StairState& s, const StairInputs& in, double t, double dt,
+             StairOutput& out) {
   bool settled = true;
   double v = s.stuck ? p.stuck_speed_mps : p.climb_speed_mps;
   if (p.cadence == Cadence::settle) {
@@ -87,18 +109,26 @@ void up_step(const StairParams& p, StairState& s, const StairInputs& in, double 
   if (v > 0.0) stuck_update(p, s, in, dt, t, out);
   out.command = v > 0.0 ? move(v) : stop();
 
-  ArrivalReason fired = arrival_update(p, s, in.pitch_deg, in.foot_force, t, settled);
+  // The rule reads a low-pass of the pitch updated once per iteration (the paper's "settled
+  // signal"): its lag is a number of loop periods, so it grows as the loop slows.
+  const double w = s.have_filtered ? p.pitch_filter_weight : 1.0;
+  s.filtered_pitch_deg = w * in.pitch_deg + (1.0 - w) * s.filtered_pitch_deg;
+  s.have_filtered = true;
+  ArrivalReason fired = arrival_update(p, s, s.filtered_pitch_deg, in.foot_force, t, settled);
   if (fired == ArrivalReason::none && t - s.up_start_t_s >= p.watchdog_s) {
     fired = ArrivalReason::watchdog;
-    out.events.push_back({t, "watchdog", fmt::format("no arrival after {:.1f} s: forcing SUMMIT_STOP", p.watchdog_s)});
+    out.events.push_back(
+        {t, "watchdog", fmt::format("no arrival after {:.1f} s: forcing SUMMIT_STOP", p.watchdog_s)});
   }
   if (fired != ArrivalReason::none) {
     s.arrival = fired;
     s.arrival_t_s = t;
     s.peak_events_at_arrival = s.peak_events;
-    out.events.push_back({t, "arrival", fmt::format("rule {}: min pitch {:.2f} deg, pitch {:.2f} deg, margin {:.2f} deg, "
-                                                    "peak events {}", to_string(fired), s.min_pitch_deg, in.pitch_deg,
-                                                    s.margin_deg, s.peak_events)});
+    out.events.push_back(
+        {t, "arrival",
+         fmt::format("rule {}: min pitch {:.2f} deg, pitch {:.2f} deg, margin {:.2f} deg, "
+                     "peak events {}",
+                     to_string(fired), s.min_pitch_deg, s.filtered_pitch_deg, s.margin_deg, s.peak_events)});
     out.command = stop();
     enter(s, StairPhase::SUMMIT_STOP, in, t, out, fmt::format("arrival ({})", to_string(fired)));
   }
@@ -127,8 +157,10 @@ StairOutput stair_step(const StairParams& p, StairState& s, const StairInputs& i
     case StairPhase::SUMMIT_STOP:
       out.command = stop();
       if (in_phase >= p.summit_stop_s) {
-        if (p.summit_back_m > 0.0) enter(s, StairPhase::SUMMIT_BACK, in, t, out, "hold done, re-centring back");
-        else enter(s, StairPhase::SUMMIT_SHIFT, in, t, out, "hold done");
+        if (p.summit_back_m > 0.0)
+          enter(s, StairPhase::SUMMIT_BACK, in, t, out, "hold done, re-centring back");
+        else
+          enter(s, StairPhase::SUMMIT_SHIFT, in, t, out, "hold done");
       }
       break;
     case StairPhase::SUMMIT_BACK:
@@ -156,7 +188,8 @@ StairOutput stair_step(const StairParams& p, StairState& s, const StairInputs& i
       const double goal = p.summit_turn_deg * 3.14159265358979323846 / 180.0;
       if (std::abs(turned) >= std::abs(goal) - 0.02) {
         out.command = stop();
-        enter(s, StairPhase::DOWN, in, t, out, fmt::format("turned {:.1f} deg", turned * 180.0 / 3.14159265358979323846));
+        enter(s, StairPhase::DOWN, in, t, out,
+              fmt::format("turned {:.1f} deg", turned * 180.0 / 3.14159265358979323846));
         s.down_max_pitch_deg = 0.0;
         s.down_level_since_t_s = -1.0;
       } else {

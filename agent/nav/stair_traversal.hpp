@@ -38,6 +38,8 @@ struct StairState {
   bool in_burst = true;                // UP: climbing (true) or stopped (false)
   double cadence_start_t_s = 0.0;      // start of the current burst or stop
   // arrival detector
+  bool have_filtered = false;          // the pitch low-pass has its first sample
+  double filtered_pitch_deg = 0.0;     // deg, the per-iteration low-pass of the IMU pitch the rule reads
   bool have_min = false;               // a settled sample has been seen
   double min_pitch_deg = 0.0;          // deepest settled pitch so far
   double margin_deg = 0.0;             // last settled pitch - min pitch

@@ -62,12 +62,18 @@ void base_update(const SimModel& m, SimState& s, double dt) {
 
   s.ground_speed_mps = s.vx_mps * s.stall_fraction;
   s.pose.yaw_rad += s.vyaw_rps * dt;
-  const Vec2 v_world = rotate({s.ground_speed_mps, s.vy_mps * s.stall_fraction}, s.pose.yaw_rad);
+  // Turning slowly, the trot turns the body about a point yaw_pivot_ahead_m ahead of its origin (the
+  // loaded front feet hold, the rear ones scuff round): the origin swings sideways at -pivot x yaw
+  // rate, so a 90 deg turn moves it by the pivot distance forward and outward. Walking faster, the
+  // planted strides carry the body and the offset fades out (same expression in contact.cpp).
+  const double pivot_m =
+      sp.yaw_pivot_ahead_m * std::max(0.0, 1.0 - std::abs(s.ground_speed_mps) / sp.yaw_pivot_fade_speed_mps);
+  const double vy_body = s.vy_mps * s.stall_fraction - pivot_m * s.vyaw_rps;
+  const Vec2 v_world = rotate({s.ground_speed_mps, vy_body}, s.pose.yaw_rad);
   s.pose.position_m = s.pose.position_m + dt * v_world;
 
   // Leg odometry: the body's motion with a scale error, integrated along the reported heading.
-  const Vec2 v_odom =
-      rotate({s.ground_speed_mps * s.odom_scale, s.vy_mps * s.stall_fraction * s.odom_scale}, s.est_yaw_rad);
+  const Vec2 v_odom = rotate({s.ground_speed_mps * s.odom_scale, vy_body * s.odom_scale}, s.est_yaw_rad);
   s.odom_m = s.odom_m + dt * v_odom;
 }
 

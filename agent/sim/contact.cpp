@@ -94,11 +94,14 @@ double normal_passes(const SimModel& m, SimState& s, const std::vector<Edge>& ed
 }
 
 // The pose the body had before the locomotion controller moved it this step (base_motion.cpp
-// moved it by its velocity over dt).
-Pose2 pose_before_step(const SimState& s, double dt) {
+// moved it by its velocity over dt, turning it about the yaw pivot).
+Pose2 pose_before_step(const SimModel& m, const SimState& s, double dt) {
   Pose2 p = s.pose;
-  p.position_m =
-      p.position_m - dt * rotate({s.ground_speed_mps, s.vy_mps * s.stall_fraction}, s.pose.yaw_rad);
+  const SportModel& sp = m.robot.sport;
+  const double pivot_m =
+      sp.yaw_pivot_ahead_m * std::max(0.0, 1.0 - std::abs(s.ground_speed_mps) / sp.yaw_pivot_fade_speed_mps);
+  const double vy_body = s.vy_mps * s.stall_fraction - pivot_m * s.vyaw_rps;
+  p.position_m = p.position_m - dt * rotate({s.ground_speed_mps, vy_body}, s.pose.yaw_rad);
   p.yaw_rad -= s.vyaw_rps * dt;
   return p;
 }
@@ -115,7 +118,7 @@ void contact_update(const SimModel& m, SimState& s, double dt) {
     for (int i = 0; i < 4; ++i) edges.push_back({c[i], c[(i + 1) % 4], 0.0, &o.name});
   }
   const ContactModel& cm = m.robot.contact;
-  const Pose2 start = pose_before_step(s, dt);
+  const Pose2 start = pose_before_step(m, s, dt);
   const Pose2 moved = s.pose;
   std::vector<Touch> touch(edges.size());
   normal_passes(m, s, edges, touch);

@@ -1,7 +1,9 @@
-// The three 1-D ranges of rt/utlidar/range_info: distances from the body origin to the first wall,
-// obstacle face or riser face along the body's front, left and right directions. A beam is tilted
-// with the body, so a riser lower than the beam at that distance is not seen (and a nose-up climb
-// points the front beam over the platform).
+// The three 1-D ranges of rt/utlidar/range_info: distances from the L1 lidar in the head (ranges.origin_x_m
+// ahead of the body origin, on the centre line) to the first wall, obstacle face or riser face along the
+// body's front, left and right directions. The side beams therefore measure the head's clearance, not the
+// body centre's: a head swung next to a wall reads a few cm (the paper's in-place baseline, 0.057 m). A
+// beam is tilted with the body, so a riser lower than the beam at that distance is not seen (and a
+// nose-up climb points the front beam over the platform).
 #include <algorithm>
 #include <cmath>
 
@@ -48,9 +50,11 @@ double cast(const SimModel& m, Vec2 origin, double z0, Vec2 dir, double tan_elev
 }  // namespace
 
 std::array<double, 3> cast_ranges(const SimModel& m, const SimState& s) {
-  const Vec2 o = s.pose.position_m;
-  const double z0 = s.z_m + m.robot.ranges.sensor_height_m;
+  const RangeModel& rm = m.robot.ranges;
   const double y = s.pose.yaw_rad;
+  // The head is origin_x_m ahead along the pitched body: a nose-up pitch raises it.
+  const Vec2 o = s.pose.position_m + (rm.origin_x_m * std::cos(s.pitch_rad)) * unit_from_yaw(y);
+  const double z0 = s.z_m + rm.sensor_height_m - rm.origin_x_m * std::sin(s.pitch_rad);
   // Beam elevations: the front beam rises with nose-up (negative) pitch; the left beam with +roll.
   return {cast(m, o, z0, unit_from_yaw(y), std::tan(-s.pitch_rad)),
           cast(m, o, z0, unit_from_yaw(y + kPi / 2), std::tan(s.roll_rad)),

@@ -42,7 +42,7 @@ RobotModel load_robot_model(const std::string& path) {
     const auto o = top.object("sport");
     o.only_keys({"command_latency_s", "command_hold_s", "velocity_time_constant_s", "max_accel_mps2",
                  "max_yaw_accel_rps2", "yaw_time_constant_s", "gait_switch_speed_mps", "gait_switch_pause_s",
-                 "inplace_yaw_efficiency"});
+                 "inplace_yaw_efficiency", "yaw_pivot_ahead_m", "yaw_pivot_fade_speed_mps"});
     auto& s = m.sport;
     s.command_latency_s = o.number("command_latency_s", 0.0, 1.0);
     s.command_hold_s = o.number("command_hold_s", 0.05, 10.0);
@@ -53,6 +53,8 @@ RobotModel load_robot_model(const std::string& path) {
     s.gait_switch_speed_mps = o.number("gait_switch_speed_mps", 0.0, 0.5);
     s.gait_switch_pause_s = o.number("gait_switch_pause_s", 0.0, 5.0);
     s.inplace_yaw_efficiency = o.number("inplace_yaw_efficiency", 0.1, 1.0);
+    s.yaw_pivot_ahead_m = o.number("yaw_pivot_ahead_m", -m.body.hip_x_m, m.body.hip_x_m);
+    s.yaw_pivot_fade_speed_mps = o.number("yaw_pivot_fade_speed_mps", 0.01, 3.8);
   }
   {
     const auto o = top.object("gait");
@@ -118,11 +120,12 @@ RobotModel load_robot_model(const std::string& path) {
   }
   {
     const auto o = top.object("ranges");
-    o.only_keys({"rate_hz", "max_range_m", "sensor_height_m", "noise_m", "latency_s"});
+    o.only_keys({"rate_hz", "max_range_m", "sensor_height_m", "origin_x_m", "noise_m", "latency_s"});
     auto& r = m.ranges;
     r.rate_hz = o.number("rate_hz", 0.5, 1000.0);
     r.max_range_m = o.number("max_range_m", 0.2, 50.0);
     r.sensor_height_m = o.number("sensor_height_m", -0.3, 0.5);
+    r.origin_x_m = o.number("origin_x_m", -m.body.footprint_length_m / 2, m.body.footprint_length_m / 2);
     r.noise_m = o.number("noise_m", 0.0, 0.2);
     r.latency_s = o.number("latency_s", 0.0, 1.0);
   }

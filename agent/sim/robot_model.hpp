@@ -30,6 +30,8 @@ struct SportModel {
   double gait_switch_speed_mps;
   double gait_switch_pause_s;
   double inplace_yaw_efficiency;
+  double yaw_pivot_ahead_m;         // turning slowly, the trot turns the body about this point, m ahead
+  double yaw_pivot_fade_speed_mps;  // the pivot offset fades out linearly up to this forward speed
 };
 
 struct GaitModel {
@@ -86,6 +88,7 @@ struct RangeModel {
   double rate_hz;
   double max_range_m;
   double sensor_height_m;
+  double origin_x_m;  // the beams' origin ahead of the body origin: the L1 lidar in the head
   double noise_m;
   double latency_s;
 };

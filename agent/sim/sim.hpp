@@ -52,7 +52,7 @@ struct TerrainPoint {
   double edge_distance_m;   // to the nearest drop edge of this level (large on the floor)
 };
 TerrainPoint terrain_at(const SimModel& m, Vec2 p);
-// Front, left and right ranges from the body origin, before noise (ranges.cpp).
+// Front, left and right ranges from the beams' origin (robot.json ranges.origin_x_m), before noise (ranges.cpp).
 std::array<double, 3> cast_ranges(const SimModel& m, const SimState& s);
 
 }  // namespace s2d::sim

@@ -1,6 +1,15 @@
 #include "shared/dds/dds.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -23,9 +32,15 @@ Entity::~Entity() {
   if (e_ > 0) dds_delete(e_);
 }
 
-QosProfile best_effort(int depth) { return {false, false, depth, 0}; }
-QosProfile reliable_volatile(int depth) { return {true, false, depth, 0}; }
-QosProfile reliable_transient(int depth) { return {true, true, depth, 0}; }
+QosProfile best_effort(int depth) {
+  return {false, false, depth, 0};
+}
+QosProfile reliable_volatile(int depth) {
+  return {true, false, depth, 0};
+}
+QosProfile reliable_transient(int depth) {
+  return {true, true, depth, 0};
+}
 
 Qos::Qos(const QosProfile& p) : q_(dds_create_qos()) {
   if (p.reliable)
@@ -38,12 +53,15 @@ Qos::Qos(const QosProfile& p) : q_(dds_create_qos()) {
   // Without a durability-service history Cyclone keeps one sample for late joiners, whatever the
   // writer's history depth: a late recorder would see only the last event.
   if (p.transient_local)
-    dds_qset_durability_service(q_, 0, DDS_HISTORY_KEEP_LAST, depth, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED,
-                                DDS_LENGTH_UNLIMITED);
-  if (p.liveliness_lease_ms > 0) dds_qset_liveliness(q_, DDS_LIVELINESS_AUTOMATIC, DDS_MSECS(p.liveliness_lease_ms));
+    dds_qset_durability_service(q_, 0, DDS_HISTORY_KEEP_LAST, depth, DDS_LENGTH_UNLIMITED,
+                                DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+  if (p.liveliness_lease_ms > 0)
+    dds_qset_liveliness(q_, DDS_LIVELINESS_AUTOMATIC, DDS_MSECS(p.liveliness_lease_ms));
 }
 
-Qos::~Qos() { dds_delete_qos(q_); }
+Qos::~Qos() {
+  dds_delete_qos(q_);
+}
 
 Participant::Participant(int domain_id) : domain_(domain_id) {
   if (domain_id < 0 || domain_id > 232)
@@ -84,6 +102,62 @@ bool wait_for_data(dds_entity_t reader, std::chrono::milliseconds timeout) {
   const dds_return_t n = dds_waitset_wait(ws.get(), xs, 1, DDS_MSECS(timeout.count()));
   cond = Entity();  // detach before the waitset goes
   return n > 0;
+}
+
+namespace {
+
+void check_realtime_priority(int priority) {
+  const int lo = sched_get_priority_min(SCHED_FIFO), hi = sched_get_priority_max(SCHED_FIFO);
+  if (priority < lo || priority > hi)
+    throw DdsError(fmt::format("real-time priority {} is out of range {}..{}", priority, lo, hi));
+}
+
+// Cyclone 0.10.2 names them "recv" (discovery, or everything without MultipleReceiveThreads),
+// "recvUC" (unicast data) and "recvMC" (multicast data).
+bool is_cyclone_receive_thread(const std::string& name) {
+  return name == "recv" || name == "recvUC" || name == "recvMC" || name == "recvMCUC";
+}
+
+}  // namespace
+
+RealtimeResult make_current_thread_realtime(int priority) {
+  check_realtime_priority(priority);
+  sched_param sp{};
+  sp.sched_priority = priority;
+  RealtimeResult r;
+  (pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp) == 0 ? r.raised : r.refused) = 1;
+  return r;
+}
+
+RealtimeResult make_receive_threads_realtime(int priority) {
+  check_realtime_priority(priority);
+  sched_param sp{};
+  sp.sched_priority = priority;
+  // A Cyclone thread names itself once it runs, which on a busy machine can be a while after
+  // dds_create_participant returned: scan until some are found and a further scan finds no more
+  // (up to a second).
+  std::map<pid_t, bool> seen;  // tid -> raised
+  std::size_t before = 0;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    if (attempt > 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::error_code ec;
+    for (const auto& task : std::filesystem::directory_iterator("/proc/self/task", ec)) {
+      std::ifstream comm(task.path() / "comm");
+      std::string name;
+      if (!std::getline(comm, name) || !is_cyclone_receive_thread(name)) continue;
+      const pid_t tid = static_cast<pid_t>(std::stol(task.path().filename().string()));
+      if (seen.count(tid) == 0) seen[tid] = sched_setscheduler(tid, SCHED_FIFO, &sp) == 0;
+    }
+    if (!seen.empty() && seen.size() == before) break;
+    before = seen.size();
+  }
+  RealtimeResult r;
+  for (const auto& [tid, raised] : seen) (raised ? r.raised : r.refused) += 1;
+  return r;
+}
+
+bool thread_is_realtime(int tid) {
+  return sched_getscheduler(tid == 0 ? static_cast<pid_t>(syscall(SYS_gettid)) : tid) == SCHED_FIFO;
 }
 
 std::int64_t wall_clock_ns() {

@@ -39,12 +39,12 @@ class Entity {
 struct QosProfile {
   bool reliable = false;
   bool transient_local = false;
-  int history_depth = 1;                   // KEEP_LAST depth
-  std::int64_t liveliness_lease_ms = 0;    // 0 = Cyclone's default (infinite, automatic)
+  int history_depth = 1;                 // KEEP_LAST depth
+  std::int64_t liveliness_lease_ms = 0;  // 0 = Cyclone's default (infinite, automatic)
 };
-QosProfile best_effort(int depth);            // streams: telemetry, ROI, robot state
-QosProfile reliable_volatile(int depth);      // requests to the robot (as Unitree's SDK writes them)
-QosProfile reliable_transient(int depth);     // commands, events, status: a late joiner still sees them
+QosProfile best_effort(int depth);         // streams: telemetry, ROI, robot state
+QosProfile reliable_volatile(int depth);   // requests to the robot (as Unitree's SDK writes them)
+QosProfile reliable_transient(int depth);  // commands, events, status: a late joiner still sees them
 
 class Qos {
  public:
@@ -75,10 +75,12 @@ dds_entity_t make_topic(const Participant& pp, const dds_topic_descriptor_t& des
 template <class T>
 class Writer {
  public:
-  Writer(const Participant& pp, const dds_topic_descriptor_t& desc, const std::string& topic, const QosProfile& qos)
+  Writer(const Participant& pp, const dds_topic_descriptor_t& desc, const std::string& topic,
+         const QosProfile& qos)
       : topic_name_(topic) {
     Qos q(qos);
-    w_ = Entity(check(dds_create_writer(pp.get(), make_topic(pp, desc, topic), q.get(), nullptr), "dds_create_writer"));
+    w_ = Entity(check(dds_create_writer(pp.get(), make_topic(pp, desc, topic), q.get(), nullptr),
+                      "dds_create_writer"));
   }
   // Returns false (and counts) if DDS refused the sample (e.g. a reliable writer timed out).
   bool write(const T& sample) {
@@ -100,10 +102,12 @@ class Writer {
 template <class T>
 class Reader {
  public:
-  Reader(const Participant& pp, const dds_topic_descriptor_t& desc, const std::string& topic, const QosProfile& qos)
+  Reader(const Participant& pp, const dds_topic_descriptor_t& desc, const std::string& topic,
+         const QosProfile& qos)
       : topic_name_(topic) {
     Qos q(qos);
-    r_ = Entity(check(dds_create_reader(pp.get(), make_topic(pp, desc, topic), q.get(), nullptr), "dds_create_reader"));
+    r_ = Entity(check(dds_create_reader(pp.get(), make_topic(pp, desc, topic), q.get(), nullptr),
+                      "dds_create_reader"));
   }
   // Takes up to `max` samples; calls on_sample(const T&, const dds_sample_info_t&) for each
   // valid one and returns how many it took (invalid ones, i.e. instance-state changes, are skipped
@@ -116,7 +120,8 @@ class Reader {
     int total = 0;
     while (total < max) {
       const int want = std::min(kBatch, max - total);
-      const dds_return_t n = dds_take(r_.get(), buf, info, static_cast<size_t>(want), static_cast<uint32_t>(want));
+      const dds_return_t n =
+          dds_take(r_.get(), buf, info, static_cast<size_t>(want), static_cast<uint32_t>(want));
       if (n <= 0) break;
       for (int i = 0; i < n; ++i) {
         if (info[i].valid_data)
@@ -151,13 +156,44 @@ int liveliness_alive_count(dds_entity_t reader);
 bool wait_for_data(dds_entity_t reader, std::chrono::milliseconds timeout);
 
 template <class T>
-int Writer<T>::matched_readers() const { return publication_matched_count(w_.get()); }
+int Writer<T>::matched_readers() const {
+  return publication_matched_count(w_.get());
+}
 template <class T>
-bool Reader<T>::wait(std::chrono::milliseconds timeout) { return wait_for_data(r_.get(), timeout); }
+bool Reader<T>::wait(std::chrono::milliseconds timeout) {
+  return wait_for_data(r_.get(), timeout);
+}
 template <class T>
-int Reader<T>::matched_writers() const { return subscription_matched_count(r_.get()); }
+int Reader<T>::matched_writers() const {
+  return subscription_matched_count(r_.get());
+}
 template <class T>
-int Reader<T>::alive_writers() const { return liveliness_alive_count(r_.get()); }
+int Reader<T>::alive_writers() const {
+  return liveliness_alive_count(r_.get());
+}
+
+// Real-time scheduling for the link's latency-critical threads (issue 5, 5.3): the thread that writes
+// a stream, Cyclone's receive threads (best-effort samples are delivered to readers on them) and the
+// thread that takes them. On 2 cores shared with compilers, a normal (SCHED_OTHER) thread woken by a
+// sample can wait milliseconds behind a compiler (one 4 ms tick at HZ=250); a SCHED_FIFO thread
+// preempts it. Needs root, CAP_SYS_NICE or RLIMIT_RTPRIO >= priority; without that nothing changes
+// and the result says so (the link still works, only with normal latency).
+inline constexpr int kLinkRealtimePriority = 20;  // SCHED_FIFO 1..99, below threaded interrupts (50)
+struct RealtimeResult {
+  int raised = 0;   // threads now SCHED_FIFO at the priority
+  int refused = 0;  // threads the kernel would not raise (no permission)
+  bool complete() const { return raised > 0 && refused == 0; }
+};
+// The calling thread. Threads it creates afterwards inherit the policy (pthread's default). Throws
+// DdsError if priority is outside 1..99.
+RealtimeResult make_current_thread_realtime(int priority = kLinkRealtimePriority);
+// Cyclone's receive threads of this process ("recv", "recvUC", "recvMC"), found by name in
+// /proc/self/task; call it once a Participant of the domain exists. (Cyclone 0.10.2's XML
+// <Threads> can set "recv" only, and a realtime class there makes participant creation fail
+// without permission.) Throws DdsError if priority is outside 1..99.
+RealtimeResult make_receive_threads_realtime(int priority = kLinkRealtimePriority);
+// True if the thread with this Linux thread id (0 = the calling thread) runs SCHED_FIFO.
+bool thread_is_realtime(int tid = 0);
 
 // Wall clock (CLOCK_REALTIME) in ns since the Unix epoch: the `stamp_ns` of every message.
 std::int64_t wall_clock_ns();

@@ -102,10 +102,12 @@ void BM_DirectInsert(benchmark::State& state) {
     tx.commit();
   }
   auto ins = db::rows::telemetry_insert(c);
+  std::vector<TelemetrySample> rows(static_cast<std::size_t>(batch));
   int i = 0;
   for (auto _ : state) {
+    for (auto& r : rows) r = sample(i++);
     db::sql::Transaction tx(c);
-    for (int k = 0; k < batch; ++k) ins.insert(trial, sample(i++));
+    ins.insert_all(trial, rows);  // the recorder's path: 64 rows per statement
     tx.commit();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * batch);

@@ -4,10 +4,18 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <set>
 #include <thread>
 
 #include "db/recorder.hpp"
+#include "db/recorder_queues.hpp"
+#include "db/sample_rows.hpp"
 #include "db/store_error.hpp"
+#include "db/store_impl.hpp"
+#include "db/trial_rows.hpp"
 #include "db/trial_store.hpp"
 #include "db_test_support.hpp"
 
@@ -25,6 +33,11 @@ bool eventually(F done) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   return done();
+}
+
+std::int64_t store_rows(const std::string& db, std::int64_t trial) {
+  return static_cast<std::int64_t>(
+      TrialStore::open(db, TrialStore::Access::read_only).telemetry(trial).size());
 }
 
 RoiFrame png_frame(double t) {
@@ -161,6 +174,83 @@ TEST(Recorder, RefusedRowsAreCountedNotFatal) {
   auto store = TrialStore::open(dir.file("t.db"), TrialStore::Access::read_only);
   EXPECT_EQ(store.trial(rec.trial_id()).rejected.telemetry, 2);
   EXPECT_EQ(store.telemetry(rec.trial_id()).size(), 3u);
+}
+
+// The recorder inserts 64 rows per statement, then 8 (INSERT OR IGNORE), then one by one; in each
+// exactly the rows the store refuses are missing and counted.
+TEST(Recorder, MultiRowInsertsRefuseExactlyTheBadRows) {
+  test::ScratchDir dir;
+  auto store = TrialStore::open(dir.file("t.db"), TrialStore::Access::create);
+  const sql::Connection& c = store.impl().conn;
+  std::int64_t trial = 0;
+  {
+    sql::Transaction tx(c);
+    trial = rows::insert_trial(c, test::stair_spec(), 0, nullptr);
+    tx.commit();
+  }
+  constexpr std::size_t k = rows::TelemetryInsert::kRowsPerStatement;
+  constexpr std::size_t small = rows::TelemetryInsert::kRowsPerSmallStatement;
+  const std::size_t n = 3 * k + 2 * small + 3;  // three 64-row statements, two 8-row ones, 3 single
+  const std::size_t tail = 3 * k + 2 * small;
+  std::vector<TelemetrySample> in;
+  for (std::size_t i = 0; i < n; ++i) in.push_back(test::make_telemetry(static_cast<int>(i)));
+  in[k + 6].t_s = in[10].t_s;                              // duplicate key, second statement
+  in[k + 36].t_s = std::nan("");                           // no time (NOT NULL), second statement
+  in[2 * k + 2].upper_state = static_cast<UpperState>(9);  // CHECK upper_state BETWEEN 0 AND 6
+  in[3 * k + small + 1].t_s = in[3 * k].t_s;               // duplicate key, second 8-row statement
+  in[tail + 1].t_s = in[5].t_s;                            // duplicate key, single-row tail
+  const std::set<std::size_t> bad = {k + 6, k + 36, 2 * k + 2, 3 * k + small + 1, tail + 1};
+  {
+    sql::Transaction tx(c);
+    auto insert = rows::telemetry_insert(c);
+    EXPECT_EQ(insert.insert_all(trial, in), bad.size());
+    tx.commit();
+  }
+  std::vector<TelemetrySample> expected;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!bad.count(i)) expected.push_back(in[i]);
+  const auto stored = store.telemetry(trial);
+  ASSERT_EQ(stored.size(), expected.size());
+  for (std::size_t i = 0; i < stored.size(); ++i) test::expect_same(stored[i], expected[i]);
+}
+
+// A backlog that outgrew the commit interval (the producer flooded a busy writer) is committed in
+// several transactions, not one as long as the backlog: the window a crash can lose stays bounded.
+TEST(Recorder, ABacklogIsCommittedInSeveralTransactions) {
+  test::ScratchDir dir;
+  std::mutex m;
+  std::condition_variable cv;
+  bool release = false;
+  std::vector<std::int64_t> committed;  // telemetry rows committed, after each commit
+  RecorderOptions opt;
+  opt.batch_rows = 1'000'000;    // never fills
+  opt.commit_interval_s = 1e-6;  // every look at the clock finds the interval over
+  opt.on_commit = [&](const RecorderProgress& p) {
+    std::unique_lock lock(m);
+    committed.push_back(p.committed.telemetry);
+    if (committed.size() == 1) cv.wait(lock, [&] { return release; });  // hold the writer: a backlog builds
+  };
+  Recorder rec(dir.file("t.db"), test::stair_spec(), opt);
+  ASSERT_TRUE(rec.record(test::make_telemetry(0)));
+  ASSERT_TRUE(eventually([&] {
+    std::lock_guard lock(m);
+    return !committed.empty();
+  }));
+  const int backlog = 5000;
+  for (int i = 1; i <= backlog; ++i) ASSERT_TRUE(rec.record(test::make_telemetry(i)));
+  {
+    std::lock_guard lock(m);
+    release = true;
+  }
+  cv.notify_all();
+  auto p = rec.finish();
+  EXPECT_EQ(p.committed.telemetry, backlog + 1);
+  std::lock_guard lock(m);
+  ASSERT_EQ(committed.front(), 1);
+  EXPECT_GE(committed.size(), 1u + backlog / kRowsBetweenClockChecks);
+  for (std::size_t i = 1; i < committed.size(); ++i)
+    EXPECT_LE(committed[i] - committed[i - 1], static_cast<std::int64_t>(kRowsBetweenClockChecks));
+  EXPECT_EQ(store_rows(dir.file("t.db"), rec.trial_id()), backlog + 1);
 }
 
 TEST(Recorder, EndStatusesAndCampaignCell) {

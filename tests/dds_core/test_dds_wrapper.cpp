@@ -1,6 +1,8 @@
-// The typed DDS layer over real Cyclone DDS on loopback (domain ids 180-189 belong to this file).
+// The typed DDS layer over real Cyclone DDS on loopback (domain ids 180-189 and 190 belong to this file).
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "s2d.h"
@@ -45,4 +47,58 @@ TEST(DdsWrapper, CopyBoundedTruncatesAndTerminates) {
   char buf[4];
   copy_bounded(buf, "abcdef");
   EXPECT_STREQ(buf, "abc");
+}
+
+TEST(DdsWrapper, RealtimePriorityOutsideFifoRangeIsRefused) {
+  EXPECT_THROW(make_current_thread_realtime(0), DdsError);
+  EXPECT_THROW(make_current_thread_realtime(100), DdsError);
+  EXPECT_THROW(make_receive_threads_realtime(-1), DdsError);
+}
+
+// Root or CAP_SYS_NICE: raised; otherwise refused and unchanged. Either way the kernel must agree
+// with the result, and a thread started afterwards inherits the policy.
+TEST(DdsWrapper, CurrentThreadRealtimeAgreesWithKernelAndIsInherited) {
+  RealtimeResult r;
+  bool self_rt = false, child_rt = false;
+  std::thread t([&] {
+    r = make_current_thread_realtime();
+    self_rt = thread_is_realtime();
+    std::thread child([&] { child_rt = thread_is_realtime(); });
+    child.join();
+  });
+  t.join();
+  EXPECT_EQ(r.raised + r.refused, 1);
+  EXPECT_EQ(self_rt, r.raised == 1);
+  EXPECT_EQ(child_rt, r.raised == 1);
+  EXPECT_FALSE(thread_is_realtime());  // the test's own thread was not touched
+}
+
+TEST(DdsWrapper, ReceiveThreadsRaisedAndTheLinkStillDelivers) {
+  Participant pp(190);
+  const RealtimeResult r = make_receive_threads_realtime();
+  EXPECT_GT(r.raised + r.refused, 0) << "no Cyclone receive thread (recv, recvUC) found";
+  int recv_threads = 0, recv_rt = 0;
+  for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
+    std::ifstream comm(task.path() / "comm");
+    std::string name;
+    std::getline(comm, name);
+    if (name.rfind("recv", 0) != 0) continue;
+    ++recv_threads;
+    recv_rt += thread_is_realtime(std::stoi(task.path().filename().string())) ? 1 : 0;
+  }
+  EXPECT_EQ(recv_threads, r.raised + r.refused);
+  EXPECT_EQ(recv_rt, r.raised);
+
+  Writer<s2d_msg_Heartbeat> w(pp, s2d_msg_Heartbeat_desc, topics::kHeartbeat, topics::heartbeat_qos());
+  Participant pp2(190);
+  Reader<s2d_msg_Heartbeat> rd(pp2, s2d_msg_Heartbeat_desc, topics::kHeartbeat, topics::heartbeat_qos());
+  bool got = false;
+  for (int i = 0; i < 100 && !got; ++i) {
+    s2d_msg_Heartbeat hb{};
+    hb.stamp_ns = wall_clock_ns();
+    w.write(hb);
+    rd.wait(std::chrono::milliseconds(20));
+    rd.take([&](const s2d_msg_Heartbeat&, const dds_sample_info_t&) { got = true; });
+  }
+  EXPECT_TRUE(got);
 }

@@ -5,6 +5,12 @@
 // and the recorder process's CPU. Not a ctest test.
 //   CYCLONEDDS_URI=file://$PWD/assets/cyclonedds-loopback.xml
 //   build/tests/dds_record/bench_dds_link [--duration-s 600] [--domain 179] [--db FILE] [--keep-db]
+//                                         [--scheduling realtime|normal] [--delivery-probe]
+// --scheduling realtime (the default) runs the link's latency-critical threads SCHED_FIFO, as a
+// deployment should: the publisher's writing thread, Cyclone's receive threads in both processes and
+// the recorder's threads (they inherit it from the thread that creates the DdsRecorder). Without the
+// permission (root, CAP_SYS_NICE or RLIMIT_RTPRIO) it falls back to normal scheduling and says so.
+// --delivery-probe adds a listener reader per stream to split the latency (see DeliveryProbe).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -14,6 +20,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <mutex>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <random>
@@ -21,6 +28,7 @@
 #include <thread>
 
 #include "console/dds/dds_recorder.hpp"
+#include "console/dds/latency_histogram.hpp"
 #include "shared/dds/topics.hpp"
 #include "shared/msg/s2d_convert.hpp"
 #include "tests/dds_record/child_process.hpp"
@@ -37,6 +45,8 @@ struct BenchConfig {
   double roi_hz = 30.0;
   std::string db;
   bool keep_db = false;
+  bool realtime = true;         // --scheduling realtime|normal
+  bool delivery_probe = false;  // --delivery-probe
 };
 BenchConfig g_cfg;
 std::string g_self;
@@ -74,11 +84,18 @@ int run_publisher(const BenchConfig& c) {
   dds::Writer<s2d_msg_RoiImage> roi(pp, s2d_msg_RoiImage_desc, topics::kRoi, topics::roi_qos());
   dds::Writer<s2d_msg_TrialEvent> ev(pp, s2d_msg_TrialEvent_desc, topics::kTrialEvent,
                                      topics::trial_event_qos());
+  // After the participant exists, so Cyclone's other threads (timed events, discovery) stay normal.
+  dds::RealtimeResult recv_rt;
+  if (c.realtime) {
+    dds::make_current_thread_realtime();  // reported below as the thread's actual policy
+    recv_rt = dds::make_receive_threads_realtime();
+  }
   while (tel.matched_readers() == 0 || roi.matched_readers() == 0 || ev.matched_readers() == 0)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   std::size_t jpeg_bytes = 0;
   for (const auto& j : jpegs) jpeg_bytes += j.size();
-  std::cout << "ready " << jpeg_bytes / jpegs.size() << std::endl;
+  std::cout << "ready " << jpeg_bytes / jpegs.size() << " " << (dds::thread_is_realtime() ? 1 : 0) << " "
+            << recv_rt.raised << " " << recv_rt.refused << std::endl;
   std::string go;
   if (!std::getline(std::cin, go)) return 4;
 
@@ -92,6 +109,12 @@ int run_publisher(const BenchConfig& c) {
     ev.write(msg::to_msg(e));
   };
   send_event("started", 0.0, "{\"kind\":\"stair\",\"seed\":1,\"rate_hz\":500}");
+  // The recorder refuses stream samples of a trial whose `started` it has not taken yet (counted as
+  // hostile, unknown trial). The reliable event can reach its reader after the first best-effort
+  // samples, or land between the recorder's take of events and of telemetry: wait until it is
+  // acknowledged and the recorder has had time to open the trial, so the counts measure the link.
+  dds_wait_for_acks(ev.get(), DDS_SECS(5));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
   const auto start = std::chrono::steady_clock::now();
   const auto tel_period = std::chrono::duration<double>(1.0 / c.telemetry_hz);
   const long n_tel = static_cast<long>(c.duration_s * c.telemetry_hz);
@@ -137,6 +160,69 @@ int run_publisher(const BenchConfig& c) {
   return 0;
 }
 
+// --delivery-probe: a second reader per stream in the recorder's participant whose listener runs on
+// Cyclone's receive thread at delivery. It splits the one-way latency into the writer's call
+// (stamp_ns -> Cyclone's source timestamp, taken inside dds_write), the way to delivery into the
+// reader cache, and what the recorder adds (its thread waking up and taking the sample).
+struct ProbeStream {
+  std::mutex m;
+  console::LatencyHistogram to_write_call;  // stamp_ns -> source_timestamp
+  console::LatencyHistogram to_delivery;    // stamp_ns -> delivered on the receive thread
+};
+
+template <class T>
+void probe_on_data(dds_entity_t reader, void* arg) {
+  auto* st = static_cast<ProbeStream*>(arg);
+  constexpr int kBatch = 16;
+  void* buf[kBatch] = {nullptr};
+  dds_sample_info_t info[kBatch];
+  for (;;) {
+    const dds_return_t n = dds_take(reader, buf, info, kBatch, kBatch);
+    if (n <= 0) break;
+    const std::int64_t now_ns = dds::wall_clock_ns();
+    {
+      std::lock_guard lock(st->m);
+      for (int i = 0; i < n; ++i) {
+        if (!info[i].valid_data) continue;
+        const std::int64_t stamp_ns = static_cast<const T*>(buf[i])->stamp_ns;
+        st->to_write_call.add(info[i].source_timestamp - stamp_ns);
+        st->to_delivery.add(now_ns - stamp_ns);
+      }
+    }
+    dds_return_loan(reader, buf, n);
+    if (n < kBatch) break;
+  }
+}
+
+class DeliveryProbe {
+ public:
+  explicit DeliveryProbe(const dds::Participant& pp)
+      : tel_(make_reader<s2d_msg_Telemetry>(pp, s2d_msg_Telemetry_desc, topics::kTelemetry, &tel_st_)),
+        roi_(make_reader<s2d_msg_RoiImage>(pp, s2d_msg_RoiImage_desc, topics::kRoi, &roi_st_)) {}
+  ~DeliveryProbe() { stop(); }
+  void stop() {  // no callback runs once the readers are gone
+    tel_ = dds::Entity();
+    roi_ = dds::Entity();
+  }
+  ProbeStream& telemetry() { return tel_st_; }
+  ProbeStream& roi() { return roi_st_; }
+
+ private:
+  template <class T>
+  static dds::Entity make_reader(const dds::Participant& pp, const dds_topic_descriptor_t& desc,
+                                 const char* topic, ProbeStream* st) {
+    dds_listener_t* l = dds_create_listener(st);
+    dds_lset_data_available(l, &probe_on_data<T>);
+    dds::Qos q(dds::best_effort(4096));
+    dds::Entity r(dds::check(dds_create_reader(pp.get(), dds::make_topic(pp, desc, topic), q.get(), l),
+                             "dds_create_reader (delivery probe)"));
+    dds_delete_listener(l);
+    return r;
+  }
+  ProbeStream tel_st_, roi_st_;
+  dds::Entity tel_, roi_;
+};
+
 double process_cpu_s() {
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
@@ -152,8 +238,18 @@ void BM_DdsLinkTelemetry500HzRoi30Hz(benchmark::State& state) {
     std::filesystem::remove(c.db + "-shm");
     test::ChildProcess pub({g_self, "--publisher", "--domain", std::to_string(c.domain), "--duration-s",
                             std::to_string(c.duration_s), "--telemetry-hz", std::to_string(c.telemetry_hz),
-                            "--roi-hz", std::to_string(c.roi_hz)});
+                            "--roi-hz", std::to_string(c.roi_hz), "--scheduling",
+                            c.realtime ? "realtime" : "normal"});
     dds::Participant pp(c.domain);
+    // The receive threads exist now; the recorder's threads inherit this thread's scheduling.
+    dds::RealtimeResult recv_rt;
+    if (c.realtime) {
+      recv_rt = dds::make_receive_threads_realtime();
+      dds::make_current_thread_realtime();  // reported below as the thread's actual policy
+    }
+    const bool recorder_rt = dds::thread_is_realtime();
+    std::unique_ptr<DeliveryProbe> probe;
+    if (c.delivery_probe) probe = std::make_unique<DeliveryProbe>(pp);
     console::DdsRecorderOptions o;
     o.db_path = c.db;
     o.agent_silence_s = 5.0;
@@ -163,7 +259,10 @@ void BM_DdsLinkTelemetry500HzRoi30Hz(benchmark::State& state) {
       state.SkipWithError("the publisher did not start");
       return;
     }
-    const double jpeg_bytes = std::stod(ready->substr(6));
+    double jpeg_bytes = 0;
+    int pub_writer_rt = 0, pub_recv_raised = 0, pub_recv_refused = 0;
+    std::sscanf(ready->c_str(), "ready %lf %d %d %d", &jpeg_bytes, &pub_writer_rt, &pub_recv_raised,
+                &pub_recv_refused);
     while (rec.stats().telemetry_writers == 0 || rec.stats().roi_writers == 0 ||
            rec.stats().event_writers == 0)
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -178,6 +277,7 @@ void BM_DdsLinkTelemetry500HzRoi30Hz(benchmark::State& state) {
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double cpu_s = process_cpu_s() - cpu0;
     rec.stop();
+    if (probe) probe->stop();
     pub.wait(std::chrono::seconds(10));
     long tel_sent = 0, roi_sent = 0, late = 0;
     double pub_cpu_s = 0;
@@ -203,6 +303,8 @@ void BM_DdsLinkTelemetry500HzRoi30Hz(benchmark::State& state) {
     state.counters["committed_frames"] = static_cast<double>(tr.committed.frames);
     state.counters["committed_events"] = static_cast<double>(tr.committed.events);
     state.counters["recorder_cpu_pct"] = 100.0 * cpu_s / wall_s;
+    state.counters["realtime_threads"] =
+        (pub_writer_rt ? 1 : 0) + (recorder_rt ? 1 : 0) + pub_recv_raised + recv_rt.raised;
     std::printf(
         "\nDDS link over loopback, %.0f s (wall %.1f s), telemetry %.0f Hz + ROI %.0f Hz (JPEG %.1f kB "
         "mean):\n"
@@ -215,7 +317,9 @@ void BM_DdsLinkTelemetry500HzRoi30Hz(benchmark::State& state) {
         "  arrived after a later sample (recorded): telemetry %lld, ROI %lld; hostile %lld (out of order "
         "%lld)\n"
         "  publisher late ticks (>1 ms) %ld; CPU: recorder process %.1f%% of a core, publisher "
-        "%.1f%%\n",
+        "%.1f%%\n"
+        "  scheduling (%s requested): publisher writing thread %s, recorder threads %s; Cyclone "
+        "receive threads SCHED_FIFO: publisher %d of %d, recorder %d of %d\n",
         c.duration_s, wall_s, c.telemetry_hz, c.roi_hz, jpeg_bytes / 1000.0, tel_sent,
         static_cast<long long>(tr.received.telemetry),
         static_cast<long long>(tel_sent - tr.received.telemetry),
@@ -228,7 +332,21 @@ void BM_DdsLinkTelemetry500HzRoi30Hz(benchmark::State& state) {
         static_cast<long long>(tr.dropped.telemetry), static_cast<long long>(tr.dropped.frames),
         static_cast<long long>(tr.telemetry_late), static_cast<long long>(tr.frame_late),
         static_cast<long long>(s.hostile.total()), static_cast<long long>(s.hostile.out_of_order), late,
-        100.0 * cpu_s / wall_s, 100.0 * pub_cpu_s / wall_s);
+        100.0 * cpu_s / wall_s, 100.0 * pub_cpu_s / wall_s, c.realtime ? "realtime" : "normal",
+        pub_writer_rt ? "SCHED_FIFO" : "normal", recorder_rt ? "SCHED_FIFO" : "normal", pub_recv_raised,
+        pub_recv_raised + pub_recv_refused, recv_rt.raised, recv_rt.raised + recv_rt.refused);
+    if (probe) {
+      for (auto [name, st] : {std::pair<const char*, ProbeStream*>{"telemetry", &probe->telemetry()},
+                              std::pair<const char*, ProbeStream*>{"ROI", &probe->roi()}}) {
+        const auto w = st->to_write_call.summary();
+        const auto d = st->to_delivery.summary();
+        std::printf(
+            "  delivery probe, %-9s (%lld): stamp->write call p50 %.0f p99 %.0f max %.0f us; "
+            "stamp->delivered on the receive thread p50 %.0f p99 %.0f max %.0f us\n",
+            name, static_cast<long long>(d.count), w.p50_us, w.p99_us, w.max_us, d.p50_us, d.p99_us,
+            d.max_us);
+      }
+    }
     std::fflush(stdout);
     if (!c.keep_db) {
       std::filesystem::remove(c.db);
@@ -270,7 +388,17 @@ int main(int argc, char** argv) {
       g_cfg.db = value();
     else if (k == "--keep-db")
       g_cfg.keep_db = true;
-    else
+    else if (k == "--delivery-probe")
+      g_cfg.delivery_probe = true;
+    else if (k == "--scheduling") {
+      const std::string v = value();
+      if (v != "realtime" && v != "normal") {
+        std::fprintf(stderr, "bench_dds_link: --scheduling must be realtime or normal, not '%s'\n",
+                     v.c_str());
+        return 2;
+      }
+      g_cfg.realtime = v == "realtime";
+    } else
       rest.push_back(argv[a]);
   }
   if (!(g_cfg.duration_s > 0 && g_cfg.duration_s <= 86400) ||

@@ -18,6 +18,7 @@
 #include "agent/loop/trial_summary.hpp"
 #include "agent/sim/robot_model.hpp"
 #include "shared/course/course.hpp"
+#include "shared/trace/sub_states.hpp"
 
 namespace s2d {
 namespace {
@@ -62,6 +63,39 @@ TEST(CorridorTrial, SplitTurnCompletesWithoutWallContact) {
       return e.kind == "sub_transition" && e.detail.rfind("YAW1 -> PUSH", 0) == 0;
     });
     EXPECT_TRUE(yawed);
+  }
+}
+
+// The exit leg's axis, halfway between its two walls (course.json).
+double exit_leg_axis_x_m() {
+  const Course c = load_course(std::string(S2D_ASSETS_DIR) + "/course.json", "corridor");
+  double inner = 0, outer = 0;
+  for (const auto& w : c.walls) {
+    if (w.name == "corridor_inner_west") inner = w.from_m.x;
+    if (w.name == "corridor_outer_east") outer = w.from_m.x;
+  }
+  return 0.5 * (inner + outer);
+}
+
+// The trot's forward yaw pivot (robot.json sport.yaw_pivot_ahead_m) carries the body on across the
+// corner over the two 45 deg yaws: the split turn ends nearer the exit leg's axis (seed 1: 4.6 cm off
+// it; 8.6 cm from the same stop with the pivot at the body origin, whose side beam then reads 0.18 m),
+// towards the paper's 0.265 m minimum lateral range.
+TEST(CorridorTrial, SplitTurnEndsNearTheExitLegAxis) {
+  const double axis = exit_leg_axis_x_m();
+  ASSERT_GT(axis, 4.0);
+  for (std::uint64_t seed : {1u, 2u}) {
+    const CorridorRun r = run_corridor("split", seed);
+    SCOPED_TRACE(fmt::format("seed {}", seed));
+    const auto& tel = r.record.telemetry;
+    ASSERT_GE(r.record.truth.size(), tel.size());
+    std::size_t i = 0;
+    while (i < tel.size() && !(tel[i].upper_state == UpperState::NARROW_CORRIDOR &&
+                               tel[i].sub_state == static_cast<std::uint8_t>(CorridorPhase::EXIT_WALK)))
+      ++i;
+    ASSERT_LT(i, tel.size());
+    EXPECT_LT(std::abs(r.record.truth[i].x_m - axis), 0.06);
+    EXPECT_GT(r.summary.corridor.min_lateral_range_m, 0.21);
   }
 }
 

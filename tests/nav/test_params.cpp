@@ -54,6 +54,8 @@ TEST(Params, SetOverridesAreAppliedAndValidated) {
   EXPECT_NE(error_of({}, {"stair.margin=16"}).find("unknown field 'margin' in section 'stair'"), std::string::npos);
   EXPECT_NE(error_of({}, {"rate=16"}).find("must be section.field"), std::string::npos);
   EXPECT_NE(error_of({}, {"stair.settle_delay_s=2.5"}).find("must be shorter than stop_s"), std::string::npos);
+  EXPECT_NE(error_of({}, {"stair.pitch_filter_weight=0"}).find("stair.pitch_filter_weight: value 0 is outside"),
+            std::string::npos);
 }
 
 TEST(Params, OverrideFilesNameThemselves) {

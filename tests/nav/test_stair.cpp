@@ -11,7 +11,9 @@ namespace {
 
 constexpr std::array<float, 4> kStanding{30, 30, 30, 30};
 
-StairInputs at(double pitch_deg, double odom_x = 0.0) { return {pitch_deg, 0.0, kStanding, odom_x, 0.0}; }
+StairInputs at(double pitch_deg, double odom_x = 0.0) {
+  return {pitch_deg, 0.0, kStanding, odom_x, 0.0};
+}
 
 // Feeds `pitch(t)` at `rate_hz` for `seconds`, with odometry advancing while a move is commanded.
 struct StairRun {
@@ -37,7 +39,8 @@ TEST(StairArrival, DeepClimbThenRecoveryFiresOnlyAfterBothConditions) {
   StairState s;
   s.up_start_t_s = 0.0;
   // Not deep enough: -24 then level never arrives.
-  for (double t = 0; t < 5; t += 0.05) EXPECT_EQ(arrival_update(p, s, t < 3 ? -24.0 : 0.0, kStanding, t, true), ArrivalReason::none);
+  for (double t = 0; t < 5; t += 0.05)
+    EXPECT_EQ(arrival_update(p, s, t < 3 ? -24.0 : 0.0, kStanding, t, true), ArrivalReason::none);
   StairState d;
   d.up_start_t_s = 0.0;
   ArrivalReason r = ArrivalReason::none;
@@ -109,6 +112,45 @@ TEST(StairArrival, AbsoluteRuleAndFourFootGateOptions) {
   EXPECT_EQ(arrival_update(gate, g, -10.0, kStanding, 4.45, true), ArrivalReason::relative);
 }
 
+// Continuous climb with a pitch that steps from a deep climb to level at t = 4 s: the time the
+// arrival fires after the step, for a given loop rate and low-pass weight.
+double arrival_delay_s(double rate_hz, double weight) {
+  StairRun r;
+  r.p.cadence = Cadence::continuous;
+  r.p.recovery_margin_deg = 16.0;
+  r.p.pitch_filter_weight = weight;
+  r.feed(8.0, rate_hz, [](double t) { return t < 4.0 ? -28.0 : 0.0; });
+  EXPECT_EQ(r.s.arrival, ArrivalReason::relative);
+  return r.s.arrival_t_s - 4.0;
+}
+
+TEST(StairArrival, RawPitchFiresOnTheFirstRecoveredSample) {
+  EXPECT_NEAR(arrival_delay_s(15.0, 1.0), 0.0, 1.0 / 15.0 + 1e-9);
+  EXPECT_NEAR(arrival_delay_s(40.0, 1.0), 0.0, 1.0 / 40.0 + 1e-9);
+}
+
+TEST(StairArrival, PitchLowPassLagsByLoopPeriodsSoASlowerLoopDecidesLater) {
+  // A 28 deg step through w = 0.3: the filtered pitch first exceeds min + 16 deg after n samples,
+  // 1 - 0.7^n > 16/28 -> n = 3 (0.657): the decision comes 2 periods after the first recovered sample.
+  const double at_15 = arrival_delay_s(15.0, 0.3);
+  const double at_40 = arrival_delay_s(40.0, 0.3);
+  EXPECT_NEAR(at_15, 2.0 / 15.0, 1.0 / 15.0 + 1e-9);
+  EXPECT_NEAR(at_40, 2.0 / 40.0, 1.0 / 40.0 + 1e-9);
+  EXPECT_GT(at_15, at_40 + 0.05);  // same samples, longer periods
+}
+
+TEST(StairArrival, PitchLowPassHasSettledWithinTheCadenceStop) {
+  // Under the cadence the rule reads settled samples only (1.2 s into a stop): the low-pass adds no delay.
+  StairRun raw, filtered;
+  raw.p.settle_delay_s = filtered.p.settle_delay_s = 1.2;
+  filtered.p.pitch_filter_weight = 0.3;
+  const auto pitch = [](double t) { return t < 4.0 ? -28.0 : 0.0; };
+  raw.feed(12.0, 15.0, pitch);
+  filtered.feed(12.0, 15.0, pitch);
+  ASSERT_NE(raw.s.arrival, ArrivalReason::none);
+  EXPECT_DOUBLE_EQ(filtered.s.arrival_t_s, raw.s.arrival_t_s);
+}
+
 TEST(StairTraversal, ClimbSettleCadenceAlternatesBurstsAndStops) {
   StairRun r;
   r.feed(6.0, 20.0, [](double) { return 0.0; });
@@ -131,7 +173,8 @@ TEST(StairTraversal, FullSequenceFromArrivalToExit) {
   std::vector<std::string> phases;
   for (const auto& e : r.events)
     if (e.kind == "sub_transition") phases.push_back(e.detail.substr(0, e.detail.find(':')));
-  const std::vector<std::string> expected{"UP -> SUMMIT_STOP", "SUMMIT_STOP -> SUMMIT_SHIFT", "SUMMIT_SHIFT -> SUMMIT_TURN"};
+  const std::vector<std::string> expected{"UP -> SUMMIT_STOP", "SUMMIT_STOP -> SUMMIT_SHIFT",
+                                          "SUMMIT_SHIFT -> SUMMIT_TURN"};
   EXPECT_EQ(phases, expected);
 }
 

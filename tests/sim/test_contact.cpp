@@ -105,9 +105,10 @@ TEST(SimContact, WallFrictionLocksTheSameTurnAtTheInnerCorner) {
 }
 
 TEST(SimContact, SplitTurnPosesAtTheStopPositionClearTheWalls) {
-  // The 45 deg pose at the stop position the split maneuver stands at (params.json: front range
-  // 0.46 m, outer range 0.35 m): yawing there touches nothing.
-  const auto m = model_at("corridor", {4.575 - 0.46, 3.775 - 0.35}, 0);
+  // The 45 deg pose at the stop position the split maneuver stands at (params.json: front trigger
+  // 0.50 m plus ~1.5 cm of stopping travel, outer range 0.357 m): yawing there, about the trot's
+  // forward pivot (robot.json sport.yaw_pivot_ahead_m), touches nothing.
+  const auto m = model_at("corridor", {4.575 - 0.485, 3.775 - 0.357}, 0);
   sim::SimState s = sim::init_state(m, 6);
   bool touched = false;
   run_for(m, s, 2.4, move3(0.02, 0.0, -0.5), [&](const sim::SimState& x) {

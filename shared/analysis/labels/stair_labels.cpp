@@ -7,8 +7,29 @@
 namespace s2d {
 namespace {
 
-bool in_stair(const TelemetrySample& s) { return s.upper_state == UpperState::STAIR_TRAVERSAL; }
-StairPhase phase(const TelemetrySample& s) { return static_cast<StairPhase>(s.sub_state); }
+bool in_stair(const TelemetrySample& s) {
+  return s.upper_state == UpperState::STAIR_TRAVERSAL;
+}
+StairPhase phase(const TelemetrySample& s) {
+  return static_cast<StairPhase>(s.sub_state);
+}
+
+bool commands_rest(const TelemetrySample& s) {
+  return s.cmd_vx_mps == 0.0f && s.cmd_vy_mps == 0.0f && s.cmd_vyaw_rps == 0.0f;
+}
+
+// The first sample of the run of zero-motion commands in UP that ends at the arrival at t_s (t_s
+// itself if the robot was still commanded to move there).
+double rest_start_t_s(const std::vector<TelemetrySample>& tel, double t_s) {
+  std::size_t i = 0;
+  while (i < tel.size() && tel[i].t_s < t_s) ++i;
+  double start = t_s;
+  while (i > 0 && in_stair(tel[i - 1]) && phase(tel[i - 1]) == StairPhase::UP && commands_rest(tel[i - 1])) {
+    --i;
+    start = tel[i].t_s;
+  }
+  return start;
+}
 
 }  // namespace
 
@@ -17,7 +38,8 @@ double four_foot_dwell_s(const std::vector<TelemetrySample>& tel, double t0, dou
   for (const auto& s : tel) {
     if (s.t_s < t0) continue;
     if (s.t_s > t1) break;
-    const bool all = std::all_of(s.foot_force.begin(), s.foot_force.end(), [&](float f) { return f > threshold; });
+    const bool all =
+        std::all_of(s.foot_force.begin(), s.foot_force.end(), [&](float f) { return f > threshold; });
     if (all) {
       if (since < 0) since = s.t_s;
       best = std::max(best, s.t_s - since);
@@ -43,7 +65,8 @@ StairTraceLabel stair_trace_label(const std::vector<TelemetrySample>& tel, const
     }
     const StairPhase ph = phase(s);
     if (l.arrival_t_s < 0 && ph != StairPhase::UP) l.arrival_t_s = s.t_s;
-    if (l.summit_end_t_s < 0 && (ph == StairPhase::SUMMIT_TURN || ph == StairPhase::DOWN || ph == StairPhase::EXIT))
+    if (l.summit_end_t_s < 0 &&
+        (ph == StairPhase::SUMMIT_TURN || ph == StairPhase::DOWN || ph == StairPhase::EXIT))
       l.summit_end_t_s = s.t_s;
     if (ph == StairPhase::UP) l.min_pitch_deg = std::min(l.min_pitch_deg, double(s.imu_pitch_deg));
   }
@@ -55,9 +78,11 @@ StairTraceLabel stair_trace_label(const std::vector<TelemetrySample>& tel, const
     if (s.t_s >= end && s.t_s != tel.back().t_s) break;
     l.max_nose_down_deg = std::max(l.max_nose_down_deg, double(s.imu_pitch_deg));
   }
-  // A trial that never declared arrival has no top-platform dwell to speak of: read it from the
-  // moment it left UP (watchdog or never), i.e. the whole summit window after the climb began.
-  const double dwell_from = l.arrival_t_s >= 0 ? l.arrival_t_s : l.stair_start_t_s;
+  // The top-platform dwell starts when the robot came to rest for the decision: under the cadence
+  // the arrival is judged in a stop the robot already stands in (Figure 10's ~4 s spans that stop
+  // and the summit hold); a continuous climb decides on the move, so its window opens at the
+  // arrival itself. A trial that never declared arrival is read over its whole stair segment.
+  const double dwell_from = l.arrival_t_s >= 0 ? rest_start_t_s(tel, l.arrival_t_s) : l.stair_start_t_s;
   l.four_foot_dwell_s = four_foot_dwell_s(tel, dwell_from, end, c.contact_threshold);
   l.overshoot_pitch_only = l.max_nose_down_deg > c.nose_down_deg;
   l.overshoot = l.overshoot_pitch_only && l.four_foot_dwell_s < c.dwell_s;
@@ -69,7 +94,8 @@ std::optional<std::string> stair_truth_outcome(const std::vector<TelemetrySample
   const std::size_t n = std::min(tel.size(), truth.size());
   bool seen = false, overshoot = false, fell = false;
   int top = -1;
-  for (std::size_t i = 0; i < n; ++i) top = std::max<int>(top, *std::max_element(truth[i].foot_level.begin(), truth[i].foot_level.end()));
+  for (std::size_t i = 0; i < n; ++i)
+    top = std::max<int>(top, *std::max_element(truth[i].foot_level.begin(), truth[i].foot_level.end()));
   double hold_end_on_top = -1;  // 1 on top, 0 not, -1 unknown
   bool summit = true;
   for (std::size_t i = 0; i < n; ++i) {
@@ -78,12 +104,14 @@ std::optional<std::string> stair_truth_outcome(const std::vector<TelemetrySample
     if (in_stair(s)) seen = true;
     if (!seen) continue;
     const StairPhase ph = phase(s);
-    if (in_stair(s) && (ph == StairPhase::SUMMIT_TURN || ph == StairPhase::DOWN || ph == StairPhase::EXIT)) summit = false;
-    if (summit && g.far_edge_m < 0.0 && (g.foot_level[kFR] < top || g.foot_level[kFL] < top)) overshoot = true;
+    if (in_stair(s) && (ph == StairPhase::SUMMIT_TURN || ph == StairPhase::DOWN || ph == StairPhase::EXIT))
+      summit = false;
+    if (summit && g.far_edge_m < 0.0 && (g.foot_level[kFR] < top || g.foot_level[kFL] < top))
+      overshoot = true;
     if (g.fall) fell = true;
     // The arrival hold ends when SUMMIT_STOP is left; the robot stands still then.
-    if (hold_end_on_top < 0 && i > 0 && in_stair(tel[i - 1]) && phase(tel[i - 1]) == StairPhase::SUMMIT_STOP &&
-        !(in_stair(s) && ph == StairPhase::SUMMIT_STOP))
+    if (hold_end_on_top < 0 && i > 0 && in_stair(tel[i - 1]) &&
+        phase(tel[i - 1]) == StairPhase::SUMMIT_STOP && !(in_stair(s) && ph == StairPhase::SUMMIT_STOP))
       hold_end_on_top = truth[i - 1].on_top ? 1 : 0;
   }
   if (!seen) return std::nullopt;

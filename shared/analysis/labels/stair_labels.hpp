@@ -1,8 +1,8 @@
 // Stair-trial labels from the recorded streams (Section 5.4, 6.4).
 // Trace criterion: overshoot = a nose-down IMU pitch excursion past +12 deg AND a longest
 // all-four-feet dwell (every foot_force channel above 24) below 1.0 s. Both are read on the summit
-// window: the nose-down from the start of STAIR_TRAVERSAL, the dwell from the arrival decision (the
-// top-platform dwell), both until the summit turn begins (after it, the deliberate descent pitches
+// window: the nose-down from the start of STAIR_TRAVERSAL, the dwell from the moment the robot came
+// to rest for the arrival decision (the top-platform dwell), both until the summit turn begins (after it, the deliberate descent pitches
 // the nose down by design). Pitch-only variant: the nose-down excursion alone.
 // Ground truth (simulation only): what the robot's feet actually did.
 #pragma once
@@ -27,7 +27,7 @@ struct StairTraceLabel {
   double summit_end_t_s = -1.0;     // SUMMIT_TURN began, or the end of the trace
   double max_nose_down_deg = 0.0;   // largest IMU pitch in the summit window (+ nose down)
   double min_pitch_deg = 0.0;       // deepest IMU pitch during UP
-  double four_foot_dwell_s = 0.0;   // longest all-four dwell from arrival to the summit end
+  double four_foot_dwell_s = 0.0;   // longest all-four dwell, s, from the rest before arrival to the summit end
   bool overshoot = false;           // the two-part criterion
   bool overshoot_pitch_only = false;
 };
