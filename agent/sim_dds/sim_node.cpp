@@ -17,6 +17,7 @@
 
 #include "shared/core/json_reader.hpp"
 #include "shared/dds/topics.hpp"
+#include "shared/msg/s2d_convert.hpp"
 #include "shared/go2/go2_api.hpp"
 #include "unitree_go.h"
 
@@ -24,31 +25,15 @@ namespace s2d::sim_dds {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr double kRad2Deg = 57.29577951308232;
 constexpr int kTruthEverySteps = 10;  // 2 ms steps: rt/s2d/sim/truth at 50 Hz
 
 BodyPose body_pose(const sim::SimState& s) {
   return {s.pose.position_m.x, s.pose.position_m.y, s.z_m, s.roll_rad, s.pitch_rad, s.pose.yaw_rad};
 }
 
-s2d_msg_SimTruth to_sim_truth(const TruthSample& t, double sim_t_s) {
-  s2d_msg_SimTruth m{};
-  m.stamp_ns = dds::wall_clock_ns();
-  m.sim_t_s = sim_t_s;
-  m.x_m = t.x_m;
-  m.y_m = t.y_m;
-  m.z_m = t.z_m;
-  m.yaw_deg = t.yaw_deg;
-  m.pitch_deg = t.pitch_deg;
-  m.roll_deg = t.roll_deg;
-  m.vx_mps = t.vx_mps;
-  for (int i = 0; i < 4; ++i) m.foot_level[i] = t.foot_level[i];
-  m.on_top = t.on_top;
-  m.contact = t.contact;
-  m.penetration_m = t.penetration_m;
-  m.fall = t.fall;
-  m.far_edge_m = t.far_edge_m;
-  return m;
+s2d_msg_SimTruth to_sim_truth(TruthSample t, double sim_t_s) {
+  t.t_s = sim_t_s;
+  return msg::to_msg(msg::TruthWire{dds::wall_clock_ns(), t});
 }
 
 // A topic's writer with its freeze buffer: the last sample published before the freeze.
