@@ -5,14 +5,18 @@
 // walls take away the part of that motion they do not admit. Each step, every penetration is
 // removed by displacing the body along the contact normal, shared between translation and yaw as
 // the legs' resistance shares it (weighted by the radius of gyration); the body's slip along a wall
-// is then held back by Coulomb friction, at most wall_friction times the normal push. One wall
-// deflects the body: a yaw whose rear swings into it shoves the body off and keeps turning,
-// slower (the paper's baseline that touches a wall and still gets through). Two contacts on
-// opposite sides of the body can lock it, as a drawer pushed off its axis jams: the yaw stalls.
-// The gait keeps stepping against a body that does not turn; when the walls have held the
-// commanded yaw stalled for jam_time_s a foot is caught and the robot falls (the paper's baseline
-// failures, Section 6.3). The body's velocity is set to the motion it actually made, so the gyro
-// and leg odometry see the wall stop it.
+// is then held back by Coulomb friction, at most mu times the normal push. What touches matters:
+// the footprint's flanks and corners are the splayed legs, its ends the shell; the shell and a
+// stance leg grip the wall (wall_friction), a leg in swing is being carried and slides along it
+// (swing_leg_friction). One wall deflects the body: a yaw whose rear swings into it shoves the
+// body off and keeps turning, slower. Two contacts on opposite sides of the body can lock it, as a
+// drawer pushed off its axis jams: the yaw stalls while the touching legs are planted and gives a
+// little at each of their swings, so a wedge either works loose (the paper's baseline that touches
+// a wall and still gets through) or holds. The gait keeps stepping against a body that does not
+// turn; when the walls have held the commanded yaw stalled for jam_time_s a foot is caught and the
+// robot falls (the paper's baseline failures, Section 6.3). Which happens follows from the stop
+// pose and the gait phase when the body is pressed, nothing is drawn. The body's velocity is set to the
+// motion it actually made, so the gyro and leg odometry see the wall stop it.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -106,6 +110,16 @@ Pose2 pose_before_step(const SimModel& m, const SimState& s, double dt) {
   return p;
 }
 
+// The Coulomb coefficient at a touching point of the footprint (body frame). The footprint's flanks and
+// corners are the legs (the shell is much narrower than the splayed stance): a leg in swing brushes the
+// wall while it is being lifted and carried, and slides along it; a stance leg and the shell grip.
+double friction_at(const SimModel& m, const SimState& s, Vec2 point_body_m) {
+  const ContactModel& cm = m.robot.contact;
+  if (std::abs(point_body_m.y) <= cm.shell_half_width_m || !s.stepping) return cm.wall_friction;
+  const int leg = (point_body_m.x >= 0 ? 0 : 2) + (point_body_m.y >= 0 ? 1 : 0);  // FR, FL, RR, RL
+  return s.feet[leg].in_stance ? cm.wall_friction : cm.swing_leg_friction;
+}
+
 }  // namespace
 
 void contact_update(const SimModel& m, SimState& s, double dt) {
@@ -137,7 +151,8 @@ void contact_update(const SimModel& m, SimState& s, double dt) {
     const Touch& t = touch[i];
     if (!t.active) continue;
     any = true;
-    if (cm.wall_friction <= 0.0) continue;
+    const double mu = friction_at(m, s, t.point_body_m);
+    if (mu <= 0.0) continue;
     const Vec2 now = body_to_world(s.pose, t.point_body_m);
     const Vec2 lever = now - s.pose.position_m;
     const Vec2 n = t.normal;
@@ -153,12 +168,12 @@ void contact_update(const SimModel& m, SimState& s, double dt) {
     const double lambda_t = (-ant * drive_n - ann * drive_t) / det;
     const Vec2 slip = now - body_to_world(start, t.point_body_m);
     const double along = dot(slip, tangent);
-    const bool sticks = lambda_n > 0.0 && std::abs(lambda_t) <= cm.wall_friction * lambda_n;
-    const double held = sticks ? std::abs(along)
-                               : std::min(std::abs(along), att * cm.wall_friction * std::max(0.0, lambda_n));
+    const bool sticks = lambda_n > 0.0 && std::abs(lambda_t) <= mu * lambda_n;
+    const double held =
+        sticks ? std::abs(along) : std::min(std::abs(along), att * mu * std::max(0.0, lambda_n));
     if (held > 0.0) displace(s, rg, now, tangent, along > 0 ? -held : held);
   }
-  if (any && cm.wall_friction > 0.0) normal_passes(m, s, edges, touch);
+  if (any) normal_passes(m, s, edges, touch);
 
   double deepest = 0.0;
   const std::string* with = nullptr;

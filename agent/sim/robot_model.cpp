@@ -139,10 +139,13 @@ RobotModel load_robot_model(const std::string& path) {
   }
   {
     const auto o = top.object("contact");
-    o.only_keys({"rotational_radius_m", "wall_friction", "jam_depth_m", "jam_min_yaw_rps", "jam_stall_fraction", "jam_time_s"});
+    o.only_keys({"rotational_radius_m", "wall_friction", "swing_leg_friction", "shell_half_width_m", "jam_depth_m",
+                 "jam_min_yaw_rps", "jam_stall_fraction", "jam_time_s"});
     auto& c = m.contact;
     c.rotational_radius_m = o.number("rotational_radius_m", 0.05, 2.0);
     c.wall_friction = o.number("wall_friction", 0.0, 2.0);
+    c.swing_leg_friction = o.number("swing_leg_friction", 0.0, 2.0);
+    c.shell_half_width_m = o.number("shell_half_width_m", 0.0, 0.5 * m.body.footprint_width_m);
     c.jam_depth_m = o.number("jam_depth_m", 0.005, 0.5);
     c.jam_min_yaw_rps = o.number("jam_min_yaw_rps", 0.0, 4.0);
     c.jam_stall_fraction = o.number("jam_stall_fraction", 0.0, 1.0);

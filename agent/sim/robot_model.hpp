@@ -102,6 +102,8 @@ struct OdometryModel {
 struct ContactModel {
   double rotational_radius_m;   // legs' resistance to yaw against translation (contact.cpp)
   double wall_friction;         // Coulomb coefficient between the robot's legs/shell and a wall
+  double swing_leg_friction;    // the same for a leg in swing brushing a wall (it slides along it)
+  double shell_half_width_m;    // touching points nearer the centre line than this are the shell, not a leg
   double jam_depth_m;           // penetration no rigid-wall step can leave: a leg is trapped
   double jam_min_yaw_rps;       // commanded yaw rates below this never count as a wedge
   double jam_stall_fraction;    // a yaw made below this fraction of the commanded one is stalled

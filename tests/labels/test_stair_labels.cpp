@@ -2,6 +2,11 @@
 // and a longest all-four-feet dwell below 1.0 s; the dwell read from the rest before the arrival.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <optional>
+#include <utility>
+
 #include "shared/analysis/labels/stair_labels.hpp"
 #include "shared/trace/sub_states.hpp"
 
@@ -84,6 +89,47 @@ TEST(StairLabels, TheDescentAfterTheSummitTurnIsNotAnOvershoot) {
   EXPECT_NEAR(l.summit_end_t_s, 7.0, kDt + 1e-9);
   EXPECT_FALSE(l.overshoot_pitch_only);
   EXPECT_LT(l.max_nose_down_deg, 12.0);
+}
+
+
+// Ground truth (the simulator's label): a front foot that leaves the top before the summit turn has
+// stepped off it, whether or not the front feet as a row are past the far edge; feet below the top
+// while climbing are not an overshoot; a fall without stepping off is a fall.
+std::vector<TruthSample> truth_levels(const std::vector<std::pair<double, std::array<std::int8_t, 4>>>& phases,
+                                      double far_edge_m, double fall_from_s = 1e9) {
+  std::vector<TruthSample> out;
+  double t = 0.0;
+  for (const auto& [until_s, levels] : phases) {
+    for (; t < until_s - 1e-9; t += kDt) {
+      TruthSample g;
+      g.t_s = t;
+      g.foot_level = levels;
+      g.on_top = std::all_of(levels.begin(), levels.end(), [](std::int8_t l) { return l == 2; }) ? 1 : 0;
+      g.far_edge_m = static_cast<float>(far_edge_m);
+      g.fall = t >= fall_from_s ? 1 : 0;
+      out.push_back(g);
+    }
+  }
+  return out;
+}
+
+TEST(StairTruth, AFrontFootSteppingOffTheTopIsAnOvershootEvenIfTheRowIsNotPast) {
+  const auto tel = trace({{6.0, StairPhase::UP, true, false, -20.0},
+                          {7.0, StairPhase::UP, true, false, 0.0},
+                          {9.0, StairPhase::SUMMIT_STOP, false, false, 20.0}});
+  // Climbing (front feet on L2, then L3), all four on L3, then FR down on L2 and the robot falls.
+  const auto truth = truth_levels({{3.0, {1, 1, -1, -1}}, {6.0, {2, 2, 0, 0}}, {7.0, {2, 2, 2, 2}}, {9.0, {1, 2, 2, 2}}},
+                                  0.01, 7.5);
+  EXPECT_EQ(stair_truth_outcome(tel, truth), std::optional<std::string>("overshoot"));
+  // The same drop with the front row 0.4 m from the far edge: a foot slipping back off the near edge.
+  const auto slipped = truth_levels({{3.0, {1, 1, -1, -1}}, {6.0, {2, 2, 0, 0}}, {9.0, {1, 2, 0, 0}}}, 0.4);
+  EXPECT_EQ(stair_truth_outcome(tel, slipped), std::optional<std::string>("non_arrival"));
+}
+
+TEST(StairTruth, FeetBelowTheTopWhileClimbingAndAFallAreNotAnOvershoot) {
+  const auto tel = trace({{6.0, StairPhase::UP, true, false, -20.0}, {9.0, StairPhase::UP, true, false, -30.0}});
+  const auto truth = truth_levels({{3.0, {0, 0, -1, -1}}, {9.0, {2, 1, 0, 0}}}, 0.3, 7.0);
+  EXPECT_EQ(stair_truth_outcome(tel, truth), std::optional<std::string>("fall"));
 }
 
 }  // namespace

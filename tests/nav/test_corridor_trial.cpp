@@ -113,6 +113,30 @@ TEST(CorridorTrial, InPlaceBaselineTouchesTheWalls) {
   }
 }
 
+// Section 6.3: the baseline's yaw touches the walls and is usually deflected through (the swinging
+// legs slide along the wall, robot.json contact.swing_leg_friction), and sometimes the wedge holds
+// for a trot cycle and the robot falls; which one is decided by the stop pose and the gait phase at
+// the wedge. On the same seeds the split turn never touches a wall.
+TEST(CorridorTrial, InPlaceBaselineSometimesTouchesAndStillCompletesWhileSplitStaysClear) {
+  int touched_and_completed = 0, fell = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    SCOPED_TRACE(fmt::format("seed {}", seed));
+    const CorridorRun in = run_corridor("inplace", seed);
+    EXPECT_TRUE(in.summary.corridor.wall_contact);
+    EXPECT_LT(in.summary.corridor.max_penetration_m, 0.002);
+    if (in.summary.success && in.summary.corridor.completed) {
+      ++touched_and_completed;
+      EXPECT_NEAR(std::abs(in.summary.corridor.turn_deg), 90.0, 10.0);
+    }
+    if (in.summary.failure_mode == "fall") ++fell;
+    const CorridorRun split = run_corridor("split", seed);
+    EXPECT_TRUE(split.summary.success);
+    EXPECT_FALSE(split.summary.corridor.wall_contact);
+  }
+  EXPECT_GE(touched_and_completed, 4);  // most get through
+  EXPECT_GE(fell, 1);                   // not all
+}
+
 double mean(const std::vector<double>& v) {
   double s = 0;
   for (double x : v) s += x;

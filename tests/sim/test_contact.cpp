@@ -1,5 +1,6 @@
 // The rigid-wall contact model (agent/sim/contact.cpp) on the corridor's walls: a wall stops the
-// body, one wall deflects a yaw, walls on both sides wedge it, and a sustained wedge is a fall.
+// body, one wall deflects a yaw, walls on both sides wedge it, and a sustained wedge is a fall;
+// stance legs and the shell grip a wall, swinging legs slide along it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -92,16 +93,99 @@ TEST(SimContact, OneWallDeflectsAnInPlaceYawThatThenCompletes) {
   EXPECT_LT(deepest, 2e-3);
 }
 
-TEST(SimContact, WallFrictionLocksTheSameTurnAtTheInnerCorner) {
-  // The same turn with the shipped friction: the rear sticks to the outer wall, the body pivots
-  // about it into the inner wall's end and jams there, as a drawer pushed off its axis does.
-  const auto m = model_at("corridor", {4.114, 3.5}, 0);
+TEST(SimContact, LegsThatAllGripTheWallLockTheSameTurnAtTheInnerCorner) {
+  // The same turn with every touching part gripping the wall (swinging legs as well): the rear
+  // sticks to the outer wall, the body pivots about it into the inner wall's end and jams there, as
+  // a drawer pushed off its axis does.
+  auto m = model_at("corridor", {4.114, 3.5}, 0);
   ASSERT_GT(m.robot.contact.wall_friction, 0.0);
+  m.robot.contact.swing_leg_friction = m.robot.contact.wall_friction;
   sim::SimState s = sim::init_state(m, 5);
   run_for(m, s, 7.0, move3(0.0, 0.0, -0.5));
   EXPECT_TRUE(s.fallen);
   EXPECT_TRUE(has_event(s, "fall", "wedged"));
   EXPECT_GT(rad_to_deg(s.pose.yaw_rad), -80.0);  // the turn did not get round
+}
+
+// A body in leg 1 with its rear-left corner (the rear-left leg, robot.json contact.shell_half_width_m)
+// at the outer wall, walking east along it at 0.2 m/s while pressing into it at 0.1 m/s, for 0.5 s
+// with the feet held in one gait phase (base motion and contact only). Returns the distance walked, m.
+double walk_along_the_wall_m(const sim::SimModel& m, bool rear_left_in_stance) {
+  sim::SimState s = sim::init_state(m, 9);
+  const sim::BodyModel& b = m.robot.body;
+  const double yaw = deg_to_rad(-5.0);  // the rear-left corner is the highest point of the footprint
+  const double r = b.footprint_corner_radius_m;
+  const Vec2 corner = rotate({-(b.footprint_length_m / 2 - r), b.footprint_width_m / 2 - r}, yaw);
+  s.pose.yaw_rad = yaw;
+  s.pose.position_m = {3.6, 3.775 - corner.y - r};
+  s.mode = sim::SportMode::locomotion;
+  s.gait_pause_until_s = 0.0;
+  s.target_vx_mps = s.vx_mps = 0.2;
+  s.target_vy_mps = s.vy_mps = 0.1;  // into the wall (body left)
+  s.target_vyaw_rps = s.vyaw_rps = 0.0;
+  s.stepping = true;
+  for (auto& f : s.feet) f.in_stance = true;
+  s.feet[3].in_stance = rear_left_in_stance;  // RL
+  const double x0 = s.pose.position_m.x;
+  bool touched = false;
+  for (int k = 0; k < 250; ++k) {
+    sim::base_update(m, s, sim::kStep_s);
+    sim::contact_update(m, s, sim::kStep_s);
+    s.t_s += sim::kStep_s;
+    touched = touched || s.in_contact;
+  }
+  EXPECT_TRUE(touched);
+  EXPECT_LT(s.max_penetration_m, 2e-3);
+  return s.pose.position_m.x - x0;
+}
+
+TEST(SimContact, AStanceLegHoldsAgainstTheWallAndASwingingLegSlidesAlongIt) {
+  const auto m = model_at("corridor", {3.6, 3.5}, 0);
+  ASSERT_GT(m.robot.contact.wall_friction, 0.0);
+  ASSERT_LT(m.robot.contact.swing_leg_friction, m.robot.contact.wall_friction);
+  const double stance = walk_along_the_wall_m(m, true);
+  const double swing = walk_along_the_wall_m(m, false);
+  // The leg in the air is carried along the wall with the body: the walk goes on at its speed.
+  EXPECT_GT(swing, 0.8 * 0.2 * 0.5);
+  // The planted leg grips the wall: friction holds the body back.
+  EXPECT_LT(stance, 0.8 * swing);
+}
+
+TEST(SimContact, TheShellGripsTheWallWhateverTheGaitPhase) {
+  // With the shell as wide as the footprint every touching point is the shell: the swinging
+  // rear-left leg is held back as a stance leg is.
+  auto m = model_at("corridor", {3.6, 3.5}, 0);
+  m.robot.contact.shell_half_width_m = m.robot.body.footprint_width_m / 2;
+  const double swing = walk_along_the_wall_m(m, false);
+  EXPECT_NEAR(swing, walk_along_the_wall_m(m, true), 1e-12);
+  EXPECT_LT(swing, 0.8 * 0.2 * 0.5);
+}
+
+// The in-place baseline's turn from its stop position on the leg's axis (front range 0.5 m plus
+// ~1 cm of stopping travel), from a given gait phase: whether the wedge between the outer wall and
+// the inner wall's end releases depends on which legs are planted when the body is pressed.
+bool inplace_turn_gets_round(double gait_phase, bool* touched) {
+  const auto m = model_at("corridor", {4.086, 3.5}, 0);
+  sim::SimState s = sim::init_state(m, 11);
+  s.gait_phase = gait_phase;
+  *touched = false;
+  for (int i = 0; i < 300 && !s.fallen && rad_to_deg(s.pose.yaw_rad) > -85.0; ++i)
+    run_for(m, s, 0.05, move3(0.0, 0.0, -0.5),
+            [&](const sim::SimState& x) { *touched = *touched || x.in_contact; });
+  return !s.fallen && rad_to_deg(s.pose.yaw_rad) <= -85.0;
+}
+
+TEST(SimContact, InPlaceTurnAtTheCornerSometimesWorksThroughTheWedgeAndSometimesFalls) {
+  int round = 0, fell = 0;
+  for (int k = 0; k < 10; ++k) {
+    bool touched = false;
+    const bool ok = inplace_turn_gets_round(0.1 * k, &touched);
+    EXPECT_TRUE(touched) << "gait phase " << 0.1 * k;  // the footprint cannot turn in 0.55 m untouched
+    ok ? ++round : ++fell;
+  }
+  // Geometry and gait decide, not a draw: both outcomes occur across the gait phases.
+  EXPECT_GE(round, 1);
+  EXPECT_GE(fell, 1);
 }
 
 TEST(SimContact, SplitTurnPosesAtTheStopPositionClearTheWalls) {

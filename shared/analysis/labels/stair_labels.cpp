@@ -98,6 +98,7 @@ std::optional<std::string> stair_truth_outcome(const std::vector<TelemetrySample
     top = std::max<int>(top, *std::max_element(truth[i].foot_level.begin(), truth[i].foot_level.end()));
   double hold_end_on_top = -1;  // 1 on top, 0 not, -1 unknown
   bool summit = true;
+  bool front_on_top = false;  // both front feet have stood on the top level
   for (std::size_t i = 0; i < n; ++i) {
     const auto& s = tel[i];
     const auto& g = truth[i];
@@ -106,8 +107,15 @@ std::optional<std::string> stair_truth_outcome(const std::vector<TelemetrySample
     const StairPhase ph = phase(s);
     if (in_stair(s) && (ph == StairPhase::SUMMIT_TURN || ph == StairPhase::DOWN || ph == StairPhase::EXIT))
       summit = false;
-    if (summit && g.far_edge_m < 0.0 && (g.foot_level[kFR] < top || g.foot_level[kFL] < top))
+    // Before the summit turn a front foot below the top is still climbing, unless the front feet are
+    // past the top's far edge, or both have stood on the top and their row is within a tread of the
+    // far edge: then one stepped off it (a trip there lands one foot on the level below and tips the
+    // body over it). A foot that slips back off the near edge while climbing is not an overshoot.
+    constexpr float kFarEdgeTread_m = 0.10f;  // the stepped platform's tread (course.json: 10 cm)
+    const bool front_below = g.foot_level[kFR] < top || g.foot_level[kFL] < top;
+    if (summit && front_below && (g.far_edge_m < 0.0f || (front_on_top && g.far_edge_m < kFarEdgeTread_m)))
       overshoot = true;
+    if (summit && g.foot_level[kFR] == top && g.foot_level[kFL] == top) front_on_top = true;
     if (g.fall) fell = true;
     // The arrival hold ends when SUMMIT_STOP is left; the robot stands still then.
     if (hold_end_on_top < 0 && i > 0 && in_stair(tel[i - 1]) &&
