@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
+#include <memory>
 #include <thread>
 
 #include "console/cli/cli_util.hpp"
@@ -10,6 +11,7 @@
 #include "console/dds/stop_signal.hpp"
 #include "db/trial_store.hpp"
 #include "shared/dds/dds.hpp"
+#include "shared/dds/keep_awake.hpp"
 
 namespace s2d::cli {
 namespace {
@@ -20,6 +22,7 @@ struct RecordArgs {
   double duration_s = 0;  // 0 = until a signal
   double silence_s = 1.5;
   double max_roi_kib = 2048;
+  bool keep_cpus_awake = false;  // SCHED_IDLE spinners while recording (shared/dds/keep_awake.hpp)
 };
 
 void print_trial(const console::TrialRecording& t) {
@@ -44,12 +47,14 @@ void print_totals(const console::DdsRecorderStats& s) {
               static_cast<long long>(s.taken.frames));
   std::printf(
       "hostile %lld (non-finite time %lld, out of order %lld, oversized image %lld, malformed image %lld, "
-      "unknown trial %lld, bad start %lld, invalid field %lld); late %lld; truth outside a trial %lld\n",
+      "unknown trial %lld, bad start %lld, invalid field %lld); late %lld; truth outside a trial %lld; "
+      "before their start: replayed %lld, beyond the hold %lld\n",
       static_cast<long long>(h.total()), static_cast<long long>(h.non_finite_time),
       static_cast<long long>(h.out_of_order), static_cast<long long>(h.oversized_image),
       static_cast<long long>(h.malformed_image), static_cast<long long>(h.unknown_trial),
       static_cast<long long>(h.bad_start), static_cast<long long>(h.invalid_field),
-      static_cast<long long>(s.late), static_cast<long long>(s.truth_outside_trial));
+      static_cast<long long>(s.late), static_cast<long long>(s.truth_outside_trial),
+      static_cast<long long>(s.held_replayed), static_cast<long long>(s.held_overflow));
   std::printf("telemetry latency p50 %.0f us, p99 %.0f us, max %.0f us (%lld samples)\n",
               s.telemetry_latency.p50_us, s.telemetry_latency.p99_us, s.telemetry_latency.max_us,
               static_cast<long long>(s.telemetry_latency.count));
@@ -71,6 +76,8 @@ void record(const RecordArgs& a) {
   o.max_roi_bytes = static_cast<std::size_t>(a.max_roi_kib * 1024);
   o.on_trial_closed = print_trial;
   console::install_stop_signals();
+  std::unique_ptr<dds::KeepCpusAwake> awake;
+  if (a.keep_cpus_awake) awake = std::make_unique<dds::KeepCpusAwake>();
   dds::Participant pp(a.domain);
   console::DdsRecorder rec(pp, o);
   std::printf("recording domain %d into %s%s\n", a.domain, a.db.c_str(),
@@ -95,6 +102,9 @@ const CommandRegistration reg(60, [](CLI::App& app) {
       "--silence-s", a->silence_s,
       "an agent silent this long mid-trial has gone: the trial is closed as interrupted (default 1.5)");
   c->add_option("--max-roi-kib", a->max_roi_kib, "larger ROI images are refused and counted (default 2048)");
+  c->add_flag("--keep-cpus-awake", a->keep_cpus_awake,
+              "keep every CPU busy with SCHED_IDLE spinners while recording: lower latency on machines whose idle "
+              "CPUs halt (virtual machines), at the cost of power");
   c->callback([a] { record(*a); });
 });
 

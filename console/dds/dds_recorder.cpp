@@ -3,11 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <map>
 #include <mutex>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <thread>
 
@@ -21,33 +21,20 @@ namespace {
 
 namespace topics = dds::topics;
 
-// A trial event copied out of the DDS loan.
-struct EventMsg {
-  std::uint64_t trial_uid = 0;
-  std::int64_t stamp_ns = 0;
-  double t_s = 0.0;
-  std::string kind;
-  std::string detail;
-  std::string json;
-};
-
-bool is_end(const std::string& kind) {
-  return kind == "finished" || kind == "aborted";
-}
-
 // A `started` stamped this long before the recorder began came from the writer's history.
 constexpr std::int64_t kHistorySlackNs = 2'000'000'000;
 constexpr std::int64_t kJoinWindowNs = 3'000'000'000;  // statuses this early describe the trial we joined
 constexpr std::size_t kMaxPendingTrials = 16;
-constexpr std::size_t kMaxPendingTruth = 512;
 
 // The recorder's own reader side of a best-effort stream: the topic's QoS with a deeper history, so a
-// recording thread starved of CPU for a few seconds (a loaded laptop) loses nothing: ~8 s of 500 Hz
-// telemetry, ~4 s of 30 Hz ROI. A reader's KEEP_LAST depth is its own; it never affects the writer.
+// listener that cannot keep up for a moment loses nothing: ~8 s of 500 Hz telemetry, ~4 s of 30 Hz
+// ROI. A reader's KEEP_LAST depth is its own; it never affects the writer.
 dds::QosProfile recorder_stream_qos(dds::QosProfile p, int depth) {
   p.history_depth = std::max(p.history_depth, depth);
   return p;
 }
+
+using Lock = std::unique_lock<dds::ListenerMutex>;
 
 }  // namespace
 
@@ -60,11 +47,13 @@ struct DdsRecorder::Impl {
         events(pp, s2d_msg_TrialEvent_desc, topics::kTrialEvent, topics::trial_event_qos()),
         truth(pp, s2d_msg_SimTruth_desc, topics::kSimTruth, topics::sim_truth_qos()),
         status(pp, s2d_msg_AgentStatus_desc, topics::kAgentStatus, topics::agent_status_qos()),
-        start_ns(dds::wall_clock_ns()) {
+        start_ns(dds::wall_clock_ns()),
+        hold(opt.hold_s, opt.max_held_per_trial, opt.max_held_bytes) {
     waitset = dds::Entity(dds::check(dds_create_waitset(pp.get()), "dds_create_waitset"));
     wake = dds::Entity(dds::check(dds_create_guardcondition(pp.get()), "dds_create_guardcondition"));
     dds::check(dds_waitset_attach(waitset.get(), wake.get(), 0), "dds_waitset_attach");
-    for (dds_entity_t r : {telemetry.get(), roi.get(), events.get(), truth.get(), status.get()}) {
+    // The streams are taken by their listeners; the recording thread waits for events and status.
+    for (dds_entity_t r : {events.get(), status.get()}) {
       conditions.emplace_back(
           dds::check(dds_create_readcondition(r, DDS_ANY_STATE), "dds_create_readcondition"));
       dds::check(dds_waitset_attach(waitset.get(), conditions.back().get(), 0), "dds_waitset_attach");
@@ -82,11 +71,14 @@ struct DdsRecorder::Impl {
   std::vector<dds::Entity> conditions;
   std::int64_t start_ns;  // wall clock when recording began: older `started` events are history
 
-  // Owned by the recording thread, read under `m` by stats() and trials().
-  mutable std::mutex m;
+  // Shared by the listeners, the recording thread, stats() and trials(), all under `m`. Only the
+  // recording thread adds to or removes from `open` and the uid sets.
+  mutable dds::ListenerMutex m;  // priority inheritance: see dds.hpp
   std::map<std::uint64_t, std::unique_ptr<TrialTrack>> open;
-  std::map<std::uint64_t, EventMsg> deferred;                // historic starts awaiting a live sign
-  std::map<std::uint64_t, std::vector<TrialEvent>> pending;  // events before their `started`
+  std::map<std::uint64_t, std::unique_ptr<TrialTrack>> closing;  // being finished in the store
+  std::map<std::uint64_t, EventMsg> deferred;                    // historic starts awaiting a live sign
+  std::map<std::uint64_t, std::vector<TrialEvent>> pending;      // events before their `started`
+  SampleHold hold;  // stream samples before their `started`, truth while no trial is open
   std::set<std::uint64_t> closed_uids;
   std::set<std::uint64_t> refused_uids;
   std::vector<TrialRecording> closed;
@@ -98,25 +90,185 @@ struct DdsRecorder::Impl {
   DdsRecorderStats st;
   LatencyHistogram lat_telemetry, lat_roi, lat_event, lat_truth;
   bool writers_seen = false;  // some telemetry or event writer has matched
+  bool wake_wanted = false;   // a listener held samples of a trial the recording thread can open
 
   std::atomic<bool> stopping{false};
   std::thread thread;
 
-  void run();
-  void step(SteadyTime now);
-  void handle_event(const EventMsg& e, const std::set<std::uint64_t>& ended_in_batch, SteadyTime now);
+  // Listener side: Cyclone's receive thread, or the constructor's first drain.
+  template <class T, dds::Reader<T> Impl::*R, void (Impl::*Handle)(const T&, SteadyTime),
+            std::int64_t db::StreamCounts::*Taken>
+  static void available(dds_entity_t, void* self);  // a stream's data-available listener
+  // The three streams' readers and listeners (telemetry, ROI, truth).
+  std::array<std::pair<dds_entity_t, dds_on_data_available_fn>, 3> stream_listeners();
+  void drain_streams();  // what arrived before the listeners were set (a later arrival takes it too)
+  void set_listeners(bool on);
+  template <class F>
+  void take_streams(F&& take);
+  template <class Msg, class Convert, class Record>
+  void handle_stream(const Msg& msg, LatencyHistogram& latency, Refusal refusal, SteadyTime now,
+                     Convert convert, Record record);
   void handle_telemetry(const s2d_msg_Telemetry& msg, SteadyTime now);
   void handle_frame(const s2d_msg_RoiImage& msg, SteadyTime now);
-  void handle_truth(const s2d_msg_SimTruth& msg);
-  void handle_status(const s2d_msg_AgentStatus& msg, SteadyTime now);
-  TrialTrack* open_trial(const EventMsg& started, SteadyTime now);
-  // The open trial `uid`, opening a deferred or joinable one (at trial time t_s); counts unknown/late.
-  TrialTrack* track_for(std::uint64_t uid, SteadyTime now, double t_s);
-  void record_truth(TrialTrack& t, PendingTruth p);
-  void close(TrialTrack& t, db::TrialStatus status, const std::string& note);
-  void check_timers(SteadyTime now);
+  void handle_truth(const s2d_msg_SimTruth& msg, SteadyTime now);
+  bool may_hold(std::uint64_t uid);  // false (and counted) for a closed or refused trial
+  void hold_sample(std::uint64_t uid, StreamSample s, SteadyTime now);
+
+  // Recording thread. `lock` holds `m`; opening a trial releases it while the store opens.
+  void run();
+  void step(SteadyTime now);
+  void handle_event(const EventMsg& e, const std::set<std::uint64_t>& ended_in_batch, SteadyTime now,
+                    Lock& lock);
+  void handle_status(const StatusMsg& s, SteadyTime now, Lock& lock);
+  TrialTrack* open_trial(const EventMsg& started, SteadyTime now, Lock& lock);
+  void open_held(SteadyTime now, Lock& lock);  // deferred or joinable trials whose samples came
+  void replay_held(TrialTrack& t, SteadyTime now);
+  void expire_held(SteadyTime now);
+  std::vector<std::uint64_t> due_to_close(SteadyTime now, bool writers_gone);
+  void begin_close(std::uint64_t uid, db::TrialStatus status, const std::string& note);
+  void finish_closing(const std::vector<std::uint64_t>& uids, Lock& lock);
   TrialRecording live_info(const TrialTrack& t) const;
 };
+
+// ---- listeners -------------------------------------------------------------------------------------
+
+template <class T, dds::Reader<T> DdsRecorder::Impl::*R,
+          void (DdsRecorder::Impl::*Handle)(const T&, SteadyTime), std::int64_t db::StreamCounts::*Taken>
+void DdsRecorder::Impl::available(dds_entity_t, void* self) {
+  auto* me = static_cast<Impl*>(self);
+  me->take_streams([me](SteadyTime now) {
+    (me->*R).take(
+        [&](const T& s, const dds_sample_info_t&) {
+          ++(me->st.taken.*Taken);
+          (me->*Handle)(s, now);
+        },
+        4096);
+  });
+}
+
+// Takes and handles under `m`, so that samples of one stream are handled in the order taken even
+// when two receive threads (or the first drain) deliver at once. Nothing here waits on SQLite.
+template <class F>
+void DdsRecorder::Impl::take_streams(F&& take) {
+  bool wake_now = false;
+  try {
+    Lock lock(m);
+    take(std::chrono::steady_clock::now());
+    wake_now = std::exchange(wake_wanted, false);
+  } catch (const std::exception& ex) {  // never into Cyclone's C code
+    Lock lock(m);
+    st.last_error = fmt::format("taking a stream sample: {}", ex.what());
+  }
+  if (wake_now) dds_set_guardcondition(wake.get(), true);
+}
+
+std::array<std::pair<dds_entity_t, dds_on_data_available_fn>, 3> DdsRecorder::Impl::stream_listeners() {
+  return {
+      {{telemetry.get(), &available<s2d_msg_Telemetry, &Impl::telemetry, &Impl::handle_telemetry,
+                                    &db::StreamCounts::telemetry>},
+       {roi.get(), &available<s2d_msg_RoiImage, &Impl::roi, &Impl::handle_frame, &db::StreamCounts::frames>},
+       {truth.get(),
+        &available<s2d_msg_SimTruth, &Impl::truth, &Impl::handle_truth, &db::StreamCounts::truth>}}};
+}
+
+void DdsRecorder::Impl::drain_streams() {
+  for (const auto& [reader, fn] : stream_listeners()) fn(reader, this);
+}
+
+void DdsRecorder::Impl::set_listeners(bool on) {
+  for (const auto& [reader, fn] : stream_listeners())
+    dds::set_data_available_listener(reader, on ? fn : nullptr, this);
+}
+
+bool DdsRecorder::Impl::may_hold(std::uint64_t uid) {
+  if (closed_uids.count(uid) != 0) {
+    ++st.late;
+    return false;
+  }
+  if (refused_uids.count(uid) != 0) {
+    ++st.hostile.unknown_trial;
+    return false;
+  }
+  return true;
+}
+
+void DdsRecorder::Impl::hold_sample(std::uint64_t uid, StreamSample s, SteadyTime now) {
+  if (!hold.hold(uid, std::move(s), now)) {
+    ++st.held_overflow;
+    return;
+  }
+  if (deferred.count(uid) != 0 || (uid == joinable_uid && !joinable_kind.empty())) wake_wanted = true;
+}
+
+// Telemetry and ROI alike: counted, judged, copied out of the loan, then recorded into the open
+// trial or held for one not started yet.
+template <class Msg, class Convert, class Record>
+void DdsRecorder::Impl::handle_stream(const Msg& msg, LatencyHistogram& latency, Refusal refusal,
+                                      SteadyTime now, Convert convert, Record record) {
+  latency.add(dds::wall_clock_ns() - msg.stamp_ns);
+  if (msg.trial_uid == 0) {
+    ++st.hostile.unknown_trial;
+    return;
+  }
+  auto it = open.find(msg.trial_uid);
+  if (it != open.end())
+    it->second->last_heard = now;
+  else if (!may_hold(msg.trial_uid))
+    return;
+  if (refusal != Refusal::none) {
+    count_refusal(st.hostile, refusal);
+    return;
+  }
+  decltype(convert(msg)) w;
+  try {
+    w = convert(msg);
+  } catch (const msg::WireError&) {
+    ++st.hostile.invalid_field;
+    return;
+  }
+  if (it == open.end())
+    hold_sample(msg.trial_uid, std::move(w), now);
+  else
+    record(*it->second, std::move(w));
+}
+
+void DdsRecorder::Impl::handle_telemetry(const s2d_msg_Telemetry& msg, SteadyTime now) {
+  handle_stream(
+      msg, lat_telemetry, check_telemetry(msg), now,
+      [](const s2d_msg_Telemetry& m) { return msg::from_msg(m); },
+      [this](TrialTrack& t, msg::TelemetryWire w) { record_telemetry(t, w, st); });
+}
+
+void DdsRecorder::Impl::handle_frame(const s2d_msg_RoiImage& msg, SteadyTime now) {
+  handle_stream(
+      msg, lat_roi, check_frame(msg, opt), now,
+      [this](const s2d_msg_RoiImage& m) { return msg::from_msg(m, opt.max_roi_bytes); },  // a copy
+      [this](TrialTrack& t, msg::RoiImageWire w) { record_frame(t, std::move(w), st); });
+}
+
+void DdsRecorder::Impl::handle_truth(const s2d_msg_SimTruth& msg, SteadyTime now) {
+  lat_truth.add(dds::wall_clock_ns() - msg.stamp_ns);
+  if (!finite_time(msg.sim_t_s, msg.stamp_ns)) {
+    ++st.hostile.non_finite_time;
+    return;
+  }
+  msg::TruthWire w;
+  try {
+    w = msg::from_msg(msg);
+  } catch (const msg::WireError&) {
+    ++st.hostile.invalid_field;
+    return;
+  }
+  if (open.size() == 1) {
+    record_truth(*open.begin()->second, PendingTruth{msg.stamp_ns, w.sample}, st);
+  } else if (!open.empty()) {
+    ++st.truth_outside_trial;
+  } else {  // perhaps a trial whose `started` is still on its way
+    if (!hold.hold_truth(PendingTruth{msg.stamp_ns, w.sample}, now)) ++st.truth_outside_trial;
+  }
+}
+
+// ---- recording thread ------------------------------------------------------------------------------
 
 TrialRecording DdsRecorder::Impl::live_info(const TrialTrack& t) const {
   TrialRecording r = t.info;
@@ -129,84 +281,98 @@ TrialRecording DdsRecorder::Impl::live_info(const TrialTrack& t) const {
   return r;
 }
 
-TrialTrack* DdsRecorder::Impl::open_trial(const EventMsg& e, SteadyTime now) {
-  db::TrialSpec spec;
-  const auto j = nlohmann::json::parse(e.json, nullptr, false);
-  if (!j.is_object() || !j.contains("kind") || !j["kind"].is_string()) {
+TrialTrack* DdsRecorder::Impl::open_trial(const EventMsg& e, SteadyTime now, Lock& lock) {
+  auto refuse = [&](std::string why) {
     ++st.hostile.bad_start;
-    st.last_error =
-        fmt::format("trial {}: `started` without a configuration object naming its kind", e.trial_uid);
+    st.last_error = std::move(why);
     refused_uids.insert(e.trial_uid);
+    deferred.erase(e.trial_uid);
+    std::int64_t expired = 0;
+    st.hostile.unknown_trial += static_cast<std::int64_t>(hold.release(e.trial_uid, now, expired).size());
+    st.hostile.unknown_trial += expired;
     return nullptr;
-  }
-  spec.kind = j["kind"].get<std::string>();
-  spec.config_json = e.json;
-  if (j.contains("seed") && j["seed"].is_number_integer()) spec.seed = j["seed"].get<std::int64_t>();
-  // Ground truth exists only in simulation: a truth publisher or the agent's own sim backend says so.
-  const bool sim_backend =
-      agent_backend == "sim" || (j.contains("backend") && j["backend"].is_string() && j["backend"] == "sim");
-  spec.origin =
-      (truth.matched_writers() > 0 || sim_backend) ? db::TrialOrigin::simulation : db::TrialOrigin::hardware;
-  spec.software_version = !agent_version.empty() ? agent_version : "unknown";
-  if (j.contains("course") && j["course"].is_string()) spec.course_name = j["course"].get<std::string>();
-  auto t = std::make_unique<TrialTrack>();
+  };
+  std::string why;
+  const auto spec = trial_spec(e, st.truth_writers > 0 || agent_backend == "sim", agent_version, why);
+  if (!spec) return refuse(std::move(why));
+  // Opening the store waits on SQLite: the listeners go on meanwhile (this trial's samples are held).
+  std::unique_ptr<db::Recorder> store;
+  std::string error;
+  lock.unlock();
   try {
-    t->store = std::make_unique<db::Recorder>(opt.db_path, spec, opt.recorder);
+    store = std::make_unique<db::Recorder>(opt.db_path, *spec, opt.recorder);
   } catch (const std::exception& ex) {
-    ++st.hostile.bad_start;
-    st.last_error = fmt::format("trial {}: {}", e.trial_uid, ex.what());
-    refused_uids.insert(e.trial_uid);
-    return nullptr;
+    error = ex.what();
   }
+  lock.lock();
+  if (!store) return refuse(fmt::format("trial {}: {}", e.trial_uid, error));
+  auto t = std::make_unique<TrialTrack>();
+  t->store = std::move(store);
   t->info.trial_uid = e.trial_uid;
   t->info.trial_id = t->store->trial_id();
-  t->info.kind = spec.kind;
+  t->info.kind = spec->kind;
   t->last_heard = now;
   t->silence_s = trial_silence_s(e.json, opt.agent_silence_s);
-  auto record_event = [&](const TrialEvent& ev) {
+  auto store_event = [&](const TrialEvent& ev) {
     t->store->record(ev);
     ++t->info.received.events;
   };
-  record_event(TrialEvent{e.t_s, e.kind, e.detail});
+  store_event(TrialEvent{e.t_s, e.kind, e.detail});
   if (auto p = pending.find(e.trial_uid); p != pending.end()) {
-    for (const auto& ev : p->second) record_event(ev);
+    for (const auto& ev : p->second) store_event(ev);
     pending.erase(p);
   }
   deferred.erase(e.trial_uid);
   order.push_back(e.trial_uid);
   auto* raw = t.get();
   open.emplace(e.trial_uid, std::move(t));
+  replay_held(*raw, now);
   return raw;
 }
 
-TrialTrack* DdsRecorder::Impl::track_for(std::uint64_t uid, SteadyTime now, double t_s) {
-  if (auto it = open.find(uid); it != open.end()) return it->second.get();
-  if (auto d = deferred.find(uid); d != deferred.end()) {
-    const EventMsg started = d->second;  // open_trial erases the entry
-    return open_trial(started, now);
+void DdsRecorder::Impl::replay_held(TrialTrack& t, SteadyTime now) {
+  std::int64_t expired = 0;
+  for (auto& s : hold.release(t.info.trial_uid, now, expired)) {
+    ++st.held_replayed;
+    if (auto* w = std::get_if<msg::TelemetryWire>(&s))
+      record_telemetry(t, *w, st);
+    else
+      record_frame(t, std::move(std::get<msg::RoiImageWire>(s)), st);
   }
-  if (closed_uids.count(uid) != 0) {
-    ++st.late;
-    return nullptr;
+  st.hostile.unknown_trial += expired;  // came more than hold_s before their `started`
+  std::int64_t truth_expired = 0;
+  auto truth_held = hold.release_truth(now, truth_expired);
+  st.truth_outside_trial += truth_expired;
+  if (open.size() != 1) {  // truth belongs to the one open trial only
+    st.truth_outside_trial += static_cast<std::int64_t>(truth_held.size());
+    return;
   }
-  if (refused_uids.count(uid) == 0 && uid == joinable_uid && !joinable_kind.empty()) {
-    // Joined mid-trial and its `started` is gone from the agent's history (a late joiner may get only
-    // the last events): record the rest under the kind the agent's status names.
-    nlohmann::json cfg{{"kind", joinable_kind}, {"trial_uid", uid}, {"joined_mid_trial", true}};
-    EventMsg joined{uid,
-                    dds::wall_clock_ns(),
-                    t_s,
-                    "info",
-                    "recording joined mid-trial: the trial's configuration was not received",
-                    cfg.dump()};
-    return open_trial(joined, now);
+  for (auto& p : truth_held) record_truth(t, std::move(p), st);
+}
+
+void DdsRecorder::Impl::expire_held(SteadyTime now) {
+  const auto expired = hold.expire(now);
+  st.hostile.unknown_trial += expired.streams;
+  st.truth_outside_trial += expired.truth;
+}
+
+void DdsRecorder::Impl::open_held(SteadyTime now, Lock& lock) {
+  for (std::uint64_t uid : hold.uids()) {
+    if (open.count(uid) != 0 || refused_uids.count(uid) != 0) continue;
+    if (auto d = deferred.find(uid); d != deferred.end()) {
+      const EventMsg started = d->second;  // open_trial erases the entry
+      open_trial(started, now, lock);
+    } else if (uid == joinable_uid && !joinable_kind.empty()) {
+      // Joined mid-trial and its `started` is gone from the agent's history (a late joiner may get
+      // only the last events): record the rest under the kind the agent's status names.
+      const EventMsg joined = joined_mid_trial(uid, joinable_kind, hold.first_t_s(uid));
+      open_trial(joined, now, lock);
+    }
   }
-  ++st.hostile.unknown_trial;
-  return nullptr;
 }
 
 void DdsRecorder::Impl::handle_event(const EventMsg& e, const std::set<std::uint64_t>& ended_in_batch,
-                                     SteadyTime now) {
+                                     SteadyTime now, Lock& lock) {
   lat_event.add(dds::wall_clock_ns() - e.stamp_ns);
   if (e.trial_uid == 0) {
     ++st.events_without_trial;
@@ -228,7 +394,7 @@ void DdsRecorder::Impl::handle_event(const EventMsg& e, const std::set<std::uint
       if (ended_in_batch.count(e.trial_uid) == 0) deferred[e.trial_uid] = e;
       return;
     }
-    open_trial(e, now);
+    open_trial(e, now, lock);
     return;
   }
   auto it = open.find(e.trial_uid);
@@ -247,260 +413,152 @@ void DdsRecorder::Impl::handle_event(const EventMsg& e, const std::set<std::uint
     q.push_back(TrialEvent{e.t_s, e.kind, e.detail});
     return;
   }
-  TrialTrack& t = *it->second;
-  t.last_heard = now;
-  std::string detail = e.detail;
-  if (is_end(e.kind) && !e.json.empty()) {
-    detail += detail.empty() ? e.json : " " + e.json;
-    t.info.end_summary_json = e.json;
-  }
-  t.store->record(TrialEvent{e.t_s, e.kind, detail});
-  ++t.info.received.events;
-  if (is_end(e.kind) && !t.close_at) {
-    t.close_at = now + std::chrono::duration_cast<SteadyTime::duration>(
-                           std::chrono::duration<double>(opt.close_grace_s));
-    t.close_status = e.kind == "finished" ? db::TrialStatus::finished : db::TrialStatus::aborted;
-    t.close_note = e.detail.empty() ? e.kind : e.detail;
-  }
+  record_event(*it->second, e, now, opt.close_grace_s);
 }
 
-void DdsRecorder::Impl::handle_telemetry(const s2d_msg_Telemetry& msg, SteadyTime now) {
-  lat_telemetry.add(dds::wall_clock_ns() - msg.stamp_ns);
-  if (msg.trial_uid == 0) {
-    ++st.hostile.unknown_trial;
-    return;
-  }
-  TrialTrack* t = track_for(msg.trial_uid, now, msg.t_s);
-  if (t == nullptr) return;
-  t->last_heard = now;
-  SeqVerdict order = SeqVerdict::next;
-  const Refusal r = check_telemetry(*t, msg, order);
-  if (r != Refusal::none) {
-    count_refusal(st.hostile, r);
-    return;
-  }
-  msg::TelemetryWire w;
-  try {
-    w = msg::from_msg(msg);
-  } catch (const msg::WireError&) {
-    ++st.hostile.invalid_field;
-    return;
-  }
-  accept(t->telemetry_order, order, msg.seq, msg.t_s);
-  t->info.telemetry_seq_gaps = t->telemetry_order.missing;
-  t->info.telemetry_late = t->telemetry_order.late;
-  if (order == SeqVerdict::next) t->clock.add_telemetry(msg.t_s, msg.stamp_ns);
-  t->store->record(w.sample);
-  ++t->info.received.telemetry;
-  if (!t->pending_truth.empty()) {
-    auto held = std::move(t->pending_truth);
-    t->pending_truth.clear();
-    for (auto& p : held) record_truth(*t, std::move(p));
-  }
-}
-
-void DdsRecorder::Impl::handle_frame(const s2d_msg_RoiImage& msg, SteadyTime now) {
-  lat_roi.add(dds::wall_clock_ns() - msg.stamp_ns);
-  if (msg.trial_uid == 0) {
-    ++st.hostile.unknown_trial;
-    return;
-  }
-  TrialTrack* t = track_for(msg.trial_uid, now, msg.t_s);
-  if (t == nullptr) return;
-  t->last_heard = now;
-  SeqVerdict order = SeqVerdict::next;
-  const Refusal r = check_frame(*t, msg, opt, order);
-  if (r != Refusal::none) {
-    count_refusal(st.hostile, r);
-    return;
-  }
-  msg::RoiImageWire w;
-  try {
-    w = msg::from_msg(msg, opt.max_roi_bytes);
-  } catch (const msg::WireError&) {
-    ++st.hostile.invalid_field;
-    return;
-  }
-  accept(t->frame_order, order, msg.seq, msg.t_s);
-  t->info.frame_seq_gaps = t->frame_order.missing;
-  t->info.frame_late = t->frame_order.late;
-  t->store->record(db::RoiFrame{w.t_s, w.width_px, w.height_px, std::move(w.encoding), std::move(w.data)});
-  ++t->info.received.frames;
-}
-
-void DdsRecorder::Impl::record_truth(TrialTrack& t, PendingTruth p) {
-  const auto trial_t = t.clock.trial_time_s(p.stamp_ns);
-  if (!trial_t) {
-    if (t.pending_truth.size() < kMaxPendingTruth)
-      t.pending_truth.push_back(std::move(p));
-    else
-      ++st.truth_outside_trial;
-    return;
-  }
-  if (*trial_t < 0.0) {
-    ++st.truth_outside_trial;
-    return;
-  }
-  if (*trial_t <= t.last_truth_t_s) {
-    ++st.hostile.out_of_order;
-    return;
-  }
-  t.last_truth_t_s = *trial_t;
-  p.sample.t_s = *trial_t;
-  t.store->record(p.sample);
-  ++t.info.received.truth;
-}
-
-void DdsRecorder::Impl::handle_truth(const s2d_msg_SimTruth& msg) {
-  lat_truth.add(dds::wall_clock_ns() - msg.stamp_ns);
-  if (!finite_time(msg.sim_t_s, msg.stamp_ns)) {
-    ++st.hostile.non_finite_time;
-    return;
-  }
-  msg::TruthWire w;
-  try {
-    w = msg::from_msg(msg);
-  } catch (const msg::WireError&) {
-    ++st.hostile.invalid_field;
-    return;
-  }
-  if (open.size() != 1) {
-    ++st.truth_outside_trial;
-    return;
-  }
-  record_truth(*open.begin()->second, PendingTruth{msg.stamp_ns, w.sample});
-}
-
-void DdsRecorder::Impl::handle_status(const s2d_msg_AgentStatus& msg, SteadyTime now) {
-  ++st.status_taken;
-  agent_version = msg::bounded_string(msg.version, sizeof msg.version, "agent_status.version");
-  agent_backend =
-      msg::bounded_string(msg.robot_backend, sizeof msg.robot_backend, "agent_status.robot_backend");
+void DdsRecorder::Impl::handle_status(const StatusMsg& s, SteadyTime now, Lock& lock) {
+  agent_version = s.version;
+  agent_backend = s.backend;
   // Only a trial running when recording began may be joined without its `started`; later trials
   // always bring theirs (reliable), so their early samples are never guessed into a trial.
-  if (dds::wall_clock_ns() - start_ns < kJoinWindowNs && msg.trial_uid != 0) {
-    joinable_uid = msg.trial_uid;
-    joinable_kind = msg::bounded_string(msg.trial_kind, sizeof msg.trial_kind, "agent_status.trial_kind");
+  if (dds::wall_clock_ns() - start_ns < kJoinWindowNs && s.trial_uid != 0) {
+    joinable_uid = s.trial_uid;
+    joinable_kind = s.trial_kind;
   }
-  if (msg.trial_uid == 0) return;
-  if (auto it = open.find(msg.trial_uid); it != open.end()) {
+  if (s.trial_uid == 0) return;
+  if (auto it = open.find(s.trial_uid); it != open.end()) {
     it->second->last_heard = now;
-  } else if (deferred.count(msg.trial_uid) != 0) {
-    track_for(msg.trial_uid, now, 0.0);
+  } else if (auto d = deferred.find(s.trial_uid); d != deferred.end()) {
+    const EventMsg started = d->second;
+    open_trial(started, now, lock);
   }
 }
 
-void DdsRecorder::Impl::close(TrialTrack& t, db::TrialStatus status, const std::string& note) {
-  try {
-    const auto p = t.store->finish(status, note);
-    t.info.committed = p.committed;
-    t.info.dropped = p.dropped;
-    t.info.rejected = p.rejected;
-  } catch (const std::exception& ex) {
-    st.last_error = fmt::format("trial {}: closing: {}", t.info.trial_uid, ex.what());
-  }
-  t.info.status = status;
-  t.info.note = note;
-  closed.push_back(t.info);
-  closed_uids.insert(t.info.trial_uid);
-  ++st.closed_trials;
-  if (opt.on_trial_closed) opt.on_trial_closed(t.info);
+void DdsRecorder::Impl::begin_close(std::uint64_t uid, db::TrialStatus status, const std::string& note) {
+  auto it = open.find(uid);
+  it->second->close_status = status;
+  it->second->close_note = note;
+  closing.emplace(uid, std::move(it->second));
+  open.erase(it);
+  closed_uids.insert(uid);  // from now on its samples count as late
 }
 
-void DdsRecorder::Impl::check_timers(SteadyTime now) {
-  const bool writers_gone = writers_seen && telemetry.matched_writers() == 0 && events.matched_writers() == 0;
-  for (auto it = open.begin(); it != open.end();) {
-    TrialTrack& t = *it->second;
-    const double quiet_s = std::chrono::duration<double>(now - t.last_heard).count();
-    bool done = true;
-    if (t.close_at && now >= *t.close_at) {
-      close(t, t.close_status, t.close_note);
-    } else if (!t.close_at && quiet_s > t.silence_s) {
-      close(t, db::TrialStatus::interrupted,
-            fmt::format("interrupted: the agent sent no telemetry, event or status for {:.1f} s", quiet_s));
-    } else if (!t.close_at && writers_gone) {
-      close(t, db::TrialStatus::interrupted, "interrupted: the agent's telemetry and event writers are gone");
-    } else {
-      done = false;
+std::vector<std::uint64_t> DdsRecorder::Impl::due_to_close(SteadyTime now, bool writers_gone) {
+  std::vector<std::pair<std::uint64_t, CloseReason>> due;
+  for (const auto& [uid, t] : open)
+    if (auto why = close_reason(*t, now, writers_gone)) due.emplace_back(uid, std::move(*why));
+  std::vector<std::uint64_t> uids;
+  for (auto& [uid, why] : due) {
+    begin_close(uid, why.status, why.note);
+    uids.push_back(uid);
+  }
+  return uids;
+}
+
+// Finishing a trial in the store waits on SQLite: done without the lock, the trial parked in
+// `closing` meanwhile (its samples already count as late).
+void DdsRecorder::Impl::finish_closing(const std::vector<std::uint64_t>& uids, Lock& lock) {
+  for (std::uint64_t uid : uids) {
+    TrialTrack* t = closing.at(uid).get();
+    const db::TrialStatus status = t->close_status;
+    const std::string note = t->close_note;
+    lock.unlock();
+    db::RecorderProgress p;
+    std::string error;
+    try {
+      p = t->store->finish(status, note);
+    } catch (const std::exception& ex) {
+      error = ex.what();
     }
-    it = done ? open.erase(it) : std::next(it);
+    lock.lock();
+    if (error.empty()) {
+      t->info.committed = p.committed;
+      t->info.dropped = p.dropped;
+      t->info.rejected = p.rejected;
+    } else {
+      st.last_error = fmt::format("trial {}: closing: {}", uid, error);
+    }
+    t->info.status = status;
+    t->info.note = note;
+    closed.push_back(t->info);
+    ++st.closed_trials;
+    closing.erase(uid);
+    if (opt.on_trial_closed) {
+      const TrialRecording info = closed.back();
+      lock.unlock();
+      opt.on_trial_closed(info);
+      lock.lock();
+    }
   }
 }
 
 void DdsRecorder::Impl::step(SteadyTime now) {
+  // DDS calls first, without the lock the listeners need.
+  const int telemetry_writers = telemetry.matched_writers();
+  const int event_writers = events.matched_writers();
+  const int roi_writers = roi.matched_writers();
+  const int truth_writers = truth.matched_writers();
+  HostileCounts refused;  // counted under the lock below
   std::vector<EventMsg> batch;
-  std::int64_t taken = 0, non_finite = 0, invalid = 0;
+  std::int64_t taken = 0;
   events.take(
       [&](const s2d_msg_TrialEvent& m, const dds_sample_info_t&) {
         ++taken;
-        if (!std::isfinite(m.t_s) || m.stamp_ns <= 0) {
-          ++non_finite;
-          return;
-        }
-        try {
-          auto w = msg::from_msg(m);
-          batch.push_back(EventMsg{w.trial_uid, w.stamp_ns, w.event.t_s, std::move(w.event.kind),
-                                   std::move(w.event.detail), std::move(w.json)});
-        } catch (const msg::WireError&) {
-          ++invalid;
-        }
+        if (auto e = copy_event(m, refused)) batch.push_back(std::move(*e));
       },
       4096);
+  std::vector<StatusMsg> statuses;
+  std::int64_t statuses_taken = 0;
+  status.take(
+      [&](const s2d_msg_AgentStatus& m, const dds_sample_info_t&) {
+        ++statuses_taken;
+        if (auto s = copy_status(m, refused)) statuses.push_back(std::move(*s));
+      },
+      64);
   std::set<std::uint64_t> ended;
   for (const auto& e : batch)
     if (is_end(e.kind)) ended.insert(e.trial_uid);
-  std::lock_guard lock(m);
+
+  Lock lock(m);
+  st.telemetry_writers = telemetry_writers;
+  st.event_writers = event_writers;
+  st.roi_writers = roi_writers;
+  st.truth_writers = truth_writers;
+  if (telemetry_writers > 0 || event_writers > 0) writers_seen = true;
   st.taken.events += taken;
-  st.hostile.non_finite_time += non_finite;
-  st.hostile.invalid_field += invalid;
-  for (const auto& e : batch) handle_event(e, ended, now);
-  // Status before the streams: a deferred trial it names opens before its telemetry is judged.
-  status.take(
-      [&](const s2d_msg_AgentStatus& s, const dds_sample_info_t&) {
-        try {
-          handle_status(s, now);
-        } catch (const msg::WireError&) {
-          ++st.hostile.invalid_field;
-        }
-      },
-      64);
-  telemetry.take(
-      [&](const s2d_msg_Telemetry& s, const dds_sample_info_t&) {
-        ++st.taken.telemetry;
-        handle_telemetry(s, now);
-      },
-      4096);
-  roi.take(
-      [&](const s2d_msg_RoiImage& s, const dds_sample_info_t&) {
-        ++st.taken.frames;
-        handle_frame(s, now);
-      },
-      256);
-  truth.take(
-      [&](const s2d_msg_SimTruth& s, const dds_sample_info_t&) {
-        ++st.taken.truth;
-        handle_truth(s);
-      },
-      1024);
-  st.telemetry_writers = telemetry.matched_writers();
-  st.event_writers = events.matched_writers();
-  st.roi_writers = roi.matched_writers();
-  st.truth_writers = truth.matched_writers();
-  if (st.telemetry_writers > 0 || st.event_writers > 0) writers_seen = true;
-  check_timers(now);
+  st.status_taken += statuses_taken;
+  st.hostile.non_finite_time += refused.non_finite_time;
+  st.hostile.invalid_field += refused.invalid_field;
+  for (const auto& e : batch) handle_event(e, ended, now, lock);
+  // Status before the held samples are judged: a deferred trial it names opens and takes them.
+  for (const auto& s : statuses) handle_status(s, now, lock);
+  open_held(now, lock);
+  expire_held(now);
+  const bool writers_gone = writers_seen && telemetry_writers == 0 && event_writers == 0;
+  const auto due = due_to_close(now, writers_gone);
   st.open_trials = static_cast<int>(open.size());
+  finish_closing(due, lock);
 }
 
 void DdsRecorder::Impl::run() {
+  dds::make_current_thread_normal();  // disk work (and the store's writers it starts) never real-time
   while (!stopping.load()) {
     dds_waitset_wait(waitset.get(), nullptr, 0, DDS_MSECS(50));
+    bool woken = false;
+    dds_take_guardcondition(wake.get(), &woken);  // re-armed: a listener may set it again
     step(std::chrono::steady_clock::now());
   }
-  std::lock_guard lock(m);
-  for (auto& [uid, t] : open)
-    close(*t, db::TrialStatus::interrupted, "interrupted: recording stopped before the trial ended");
-  open.clear();
+  // The listeners are gone (stop() removed them): what is still held never got its trial.
+  Lock lock(m);
+  const auto dropped = hold.clear();
+  st.hostile.unknown_trial += dropped.streams;
+  st.truth_outside_trial += dropped.truth;
+  std::vector<std::uint64_t> all;
+  for (const auto& [uid, t] : open) all.push_back(uid);
+  for (std::uint64_t uid : all)
+    begin_close(uid, db::TrialStatus::interrupted, "interrupted: recording stopped before the trial ended");
   st.open_trials = 0;
+  finish_closing(all, lock);
 }
 
 DdsRecorder::DdsRecorder(const dds::Participant& pp, DdsRecorderOptions options) {
@@ -513,8 +571,19 @@ DdsRecorder::DdsRecorder(const dds::Participant& pp, DdsRecorderOptions options)
         fmt::format("DDS recorder: close grace {} s must be in [0, 10]", options.close_grace_s));
   if (options.max_roi_bytes == 0 || options.max_roi_side_px <= 0)
     throw ConfigError("DDS recorder: the ROI image limits must be positive");
+  if (!(options.hold_s >= 0.0 && options.hold_s <= 60.0))
+    throw ConfigError(fmt::format("DDS recorder: hold {} s must be in [0, 60]", options.hold_s));
+  if (options.max_held_per_trial > 1'000'000 || options.max_held_bytes > (std::size_t{1} << 30))
+    throw ConfigError("DDS recorder: the hold bounds must be at most 1e6 samples and 1 GiB");
   impl_ = std::make_unique<Impl>(pp, std::move(options));
   impl_->thread = std::thread([this] { impl_->run(); });
+  try {
+    impl_->set_listeners(true);
+  } catch (...) {
+    stop();
+    throw;
+  }
+  impl_->drain_streams();
 }
 
 DdsRecorder::~DdsRecorder() {
@@ -523,13 +592,17 @@ DdsRecorder::~DdsRecorder() {
 
 void DdsRecorder::stop() {
   if (!impl_ || !impl_->thread.joinable()) return;
+  try {
+    impl_->set_listeners(false);
+  } catch (const dds::DdsError&) {  // the reader is gone already: no callback can run
+  }
   impl_->stopping.store(true);
   dds_set_guardcondition(impl_->wake.get(), true);
   impl_->thread.join();
 }
 
 DdsRecorderStats DdsRecorder::stats() const {
-  std::lock_guard lock(impl_->m);
+  Lock lock(impl_->m);
   DdsRecorderStats s = impl_->st;
   s.telemetry_latency = impl_->lat_telemetry.summary();
   s.roi_latency = impl_->lat_roi.summary();
@@ -539,11 +612,13 @@ DdsRecorderStats DdsRecorder::stats() const {
 }
 
 std::vector<TrialRecording> DdsRecorder::trials() const {
-  std::lock_guard lock(impl_->m);
+  Lock lock(impl_->m);
   std::vector<TrialRecording> out;
   for (std::uint64_t uid : impl_->order) {
     if (auto it = impl_->open.find(uid); it != impl_->open.end()) {
       out.push_back(impl_->live_info(*it->second));
+    } else if (auto c = impl_->closing.find(uid); c != impl_->closing.end()) {
+      out.push_back(c->second->info);
     } else {
       for (const auto& c : impl_->closed)
         if (c.trial_uid == uid) out.push_back(c);

@@ -1,16 +1,28 @@
 // Records every trial an agent runs, from DDS into the trial store (issue 5, section 4). It reads
 // rt/s2d/trial/event, rt/s2d/telemetry, rt/s2d/roi and rt/s2d/sim/truth (when a simulator publishes
-// it) on its own thread and writes each trial with the store's db::Recorder:
+// it) and writes each trial with the store's db::Recorder:
 //   - a trial opens on its `started` event (kind, seed and the configuration from the event's JSON)
 //     and closes as finished or aborted on its `finished` / `aborted` event, after a short grace so
 //     the iterations published just before the event still land;
+//   - stream samples that come before their trial's `started` (events are reliable, streams
+//     best-effort: nothing orders the two topics) are held per trial uid, bounded in age (hold_s) and
+//     count, and replayed in order into the trial when its `started` comes; only what ages out (or
+//     is still held at stop()) counts as an unknown trial, what passes the bounds as held_overflow;
 //   - if the agent goes quiet mid-trial (no telemetry, event or status naming the trial for
 //     agent_silence_s, or every telemetry and event writer gone), the trial is closed as interrupted
 //     with what arrived;
 //   - truth has no trial id: it goes to the one open trial, on that trial's time through the
-//     telemetry's (stamp_ns, t_s) pairs (truth_clock.hpp);
+//     telemetry's (stamp_ns, t_s) pairs (truth_clock.hpp); while no trial is open it is held too;
 //   - hostile samples (non-finite times, out-of-order stamps, oversized or malformed images, unknown
 //     trial ids) are counted and dropped, never trusted.
+// Threads (issue 5, 5.3: latency): the streams are taken in data-available listeners, on Cyclone's
+// receive thread the moment a sample arrives, checked and handed to the store's queues there (never
+// waiting on SQLite: each db::Recorder writes on its own thread). Events and the agent's status are
+// taken on the recorder's own thread, which also opens and closes trials in the store (that waits
+// on SQLite) without holding the lock the listeners take. The recorder's thread, and through it the
+// store's writer threads, run at normal priority (SCHED_OTHER) whatever the creating thread's
+// policy, so disk work never competes with real-time receive threads
+// (dds::make_receive_threads_realtime).
 // The console embeds this same class; `s2d record` is a thin command around it.
 #pragma once
 #include <cstdint>
@@ -38,9 +50,14 @@ struct DdsRecorderOptions {
   std::size_t max_roi_bytes = 2u << 20;  // larger ROI images are hostile
   int max_roi_side_px = 4096;            // width or height beyond this is hostile
   std::size_t max_pending_events = 64;   // events held for a trial whose `started` has not come
-  db::RecorderOptions recorder;          // per-trial store recorder (commit window, queues)
-  // Called on the recording thread when a trial closes (for progress displays and `s2d record`); it
-  // must not call back into the recorder.
+  // Stream samples held for a trial whose `started` has not come: at most this long, this many per
+  // trial (2 s of 500 Hz telemetry plus 30 Hz ROI is 1060) and this many image bytes in all.
+  double hold_s = 2.0;
+  std::size_t max_held_per_trial = 1200;
+  std::size_t max_held_bytes = 16u << 20;
+  db::RecorderOptions recorder;  // per-trial store recorder (commit window, queues)
+  // Called on the recording thread when a trial closes (for progress displays and `s2d record`), with
+  // no lock held: it may call stats() and trials(), never stop().
   std::function<void(const TrialRecording&)> on_trial_closed;
 };
 
@@ -50,7 +67,7 @@ struct HostileCounts {
   std::int64_t out_of_order = 0;     // seq or t_s not increasing within the trial
   std::int64_t oversized_image = 0;  // beyond max_roi_bytes / max_roi_side_px
   std::int64_t malformed_image = 0;  // empty, zero-sized, not jpeg | png, or bytes not starting like it
-  std::int64_t unknown_trial = 0;    // trial_uid 0 or a trial never started
+  std::int64_t unknown_trial = 0;    // trial_uid 0, or held hold_s (or until stop()) and never started
   std::int64_t bad_start = 0;        // `started` whose configuration the store refuses
   std::int64_t invalid_field = 0;    // a field the wire conversion refuses (e.g. an unknown upper state)
   std::int64_t total() const {
@@ -84,8 +101,10 @@ struct DdsRecorderStats {
   std::int64_t events_without_trial = 0;  // trial_uid 0 (accepted/rejected/estop while idle): not stored
   std::int64_t late = 0;                  // samples of a trial already closed
   std::int64_t truth_outside_trial = 0;   // truth while no trial (or several) was open, or before t = 0
+  std::int64_t held_replayed = 0;  // stream samples that came before their trial's `started`, then recorded
+  std::int64_t held_overflow = 0;  // stream samples before their `started` beyond the hold's bounds: dropped
   HostileCounts hostile;
-  LatencySummary telemetry_latency;  // one-way, stamp_ns -> taken
+  LatencySummary telemetry_latency;  // one-way, stamp_ns -> taken from DDS (in the listener)
   LatencySummary roi_latency;
   LatencySummary event_latency;
   LatencySummary truth_latency;
@@ -100,14 +119,15 @@ struct DdsRecorderStats {
 
 class DdsRecorder {
  public:
-  // Creates the readers on `pp` (which must outlive this) and starts the recording thread. Throws
-  // ConfigError for bad options; the store itself is opened per trial.
+  // Creates the readers on `pp` (which must outlive this), starts the recording thread and sets the
+  // stream listeners. Throws ConfigError for bad options; the store itself is opened per trial.
   DdsRecorder(const dds::Participant& pp, DdsRecorderOptions options);
   ~DdsRecorder();  // stop()
   DdsRecorder(const DdsRecorder&) = delete;
   DdsRecorder& operator=(const DdsRecorder&) = delete;
 
-  // Stops the thread; open trials are closed as interrupted ("recording stopped").
+  // Removes the listeners (waiting for one running), stops the thread; open trials are closed as
+  // interrupted ("recording stopped").
   void stop();
 
   DdsRecorderStats stats() const;

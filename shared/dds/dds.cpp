@@ -160,6 +160,43 @@ bool thread_is_realtime(int tid) {
   return sched_getscheduler(tid == 0 ? static_cast<pid_t>(syscall(SYS_gettid)) : tid) == SCHED_FIFO;
 }
 
+void make_current_thread_normal() {
+  sched_param sp{};
+  sp.sched_priority = 0;
+  pthread_setschedparam(pthread_self(), SCHED_OTHER, &sp);
+}
+
+void set_data_available_listener(dds_entity_t reader, dds_on_data_available_fn fn, void* arg) {
+  dds_listener_t* l = nullptr;
+  if (fn != nullptr) {
+    l = dds_create_listener(arg);
+    dds_lset_data_available(l, fn);
+  }
+  const dds_return_t rc = dds_set_listener(reader, l);  // waits for a callback in progress
+  if (l != nullptr) dds_delete_listener(l);             // the reader keeps its own copy
+  check(rc, "dds_set_listener");
+}
+
+ListenerMutex::ListenerMutex() {
+  pthread_mutexattr_t a;
+  pthread_mutexattr_init(&a);
+  pthread_mutexattr_setprotocol(&a, PTHREAD_PRIO_INHERIT);
+  pthread_mutex_init(&m_, &a);
+  pthread_mutexattr_destroy(&a);
+}
+ListenerMutex::~ListenerMutex() {
+  pthread_mutex_destroy(&m_);
+}
+void ListenerMutex::lock() {
+  pthread_mutex_lock(&m_);
+}
+void ListenerMutex::unlock() {
+  pthread_mutex_unlock(&m_);
+}
+bool ListenerMutex::try_lock() {
+  return pthread_mutex_trylock(&m_) == 0;
+}
+
 std::int64_t wall_clock_ns() {
   timespec ts{};
   clock_gettime(CLOCK_REALTIME, &ts);

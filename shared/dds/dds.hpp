@@ -194,6 +194,31 @@ RealtimeResult make_current_thread_realtime(int priority = kLinkRealtimePriority
 RealtimeResult make_receive_threads_realtime(int priority = kLinkRealtimePriority);
 // True if the thread with this Linux thread id (0 = the calling thread) runs SCHED_FIFO.
 bool thread_is_realtime(int tid = 0);
+// The calling thread back to normal scheduling (SCHED_OTHER), e.g. one that does disk work and would
+// otherwise inherit a real-time policy; threads it creates afterwards inherit that.
+void make_current_thread_normal();
+
+// A data-available listener on `reader`: fn(reader, arg) runs on the Cyclone thread that delivers a
+// sample (a receive thread for best-effort data), for each arrival. fn == nullptr removes it. Both
+// wait for a callback in progress to return, so after removing none runs. Throws DdsError.
+void set_data_available_listener(dds_entity_t reader, dds_on_data_available_fn fn, void* arg);
+
+// A mutex for state a listener (on a receive thread, real-time in a deployment) shares with
+// normal-priority threads: priority inheritance, so a normal thread preempted while holding it is
+// raised until it lets go instead of stalling the receive thread. Lockable (std::unique_lock).
+class ListenerMutex {
+ public:
+  ListenerMutex();
+  ~ListenerMutex();
+  ListenerMutex(const ListenerMutex&) = delete;
+  ListenerMutex& operator=(const ListenerMutex&) = delete;
+  void lock();
+  void unlock();
+  bool try_lock();
+
+ private:
+  pthread_mutex_t m_;  // <pthread.h> comes with dds/dds.h
+};
 
 // Wall clock (CLOCK_REALTIME) in ns since the Unix epoch: the `stamp_ns` of every message.
 std::int64_t wall_clock_ns();

@@ -11,7 +11,7 @@ target_include_directories(s2d_msgs PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 set_target_properties(s2d_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # shared/dds/: the typed C++ layer over the C API.
-add_library(s2d_dds STATIC ${S2D_ROOT}/shared/dds/dds.cpp)
+add_library(s2d_dds STATIC ${S2D_ROOT}/shared/dds/dds.cpp ${S2D_ROOT}/shared/dds/keep_awake.cpp)
 target_include_directories(s2d_dds PUBLIC ${S2D_ROOT})
 target_link_libraries(s2d_dds PUBLIC s2d_msgs CycloneDDS::ddsc fmt::fmt)
 

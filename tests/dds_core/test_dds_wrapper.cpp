@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "s2d.h"
+#include "shared/dds/keep_awake.hpp"
 #include "shared/dds/topics.hpp"
 
 using namespace s2d::dds;
@@ -101,4 +102,16 @@ TEST(DdsWrapper, ReceiveThreadsRaisedAndTheLinkStillDelivers) {
     rd.take([&](const s2d_msg_Heartbeat&, const dds_sample_info_t&) { got = true; });
   }
   EXPECT_TRUE(got);
+}
+
+// The spinners exist, use CPU while they live (they run whenever a CPU is otherwise idle, and even
+// under load SCHED_IDLE gets a sliver), and stop with the object.
+TEST(KeepCpusAwake, SpinnersRunWhileItLivesAndStopWithIt) {
+  auto awake = std::make_unique<KeepCpusAwake>(2);
+  EXPECT_EQ(awake->threads(), 2u);
+  const double c0 = awake->cpu_s();
+  for (int i = 0; i < 100 && awake->cpu_s() <= c0 + 0.01; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_GT(awake->cpu_s(), c0 + 0.01);
+  awake.reset();  // joins: a spinner left running would keep the test process alive
+  SUCCEED();
 }

@@ -6,11 +6,14 @@
 //   CYCLONEDDS_URI=file://$PWD/assets/cyclonedds-loopback.xml
 //   build/tests/dds_record/bench_dds_link [--duration-s 600] [--domain 179] [--db FILE] [--keep-db]
 //                                         [--scheduling realtime|normal] [--delivery-probe]
+//                                         [--keep-cpus-awake]
 // --scheduling realtime (the default) runs the link's latency-critical threads SCHED_FIFO, as a
-// deployment should: the publisher's writing thread, Cyclone's receive threads in both processes and
-// the recorder's threads (they inherit it from the thread that creates the DdsRecorder). Without the
-// permission (root, CAP_SYS_NICE or RLIMIT_RTPRIO) it falls back to normal scheduling and says so.
+// deployment should: the publisher's writing thread and Cyclone's receive threads in both processes
+// (the recorder takes the streams in listeners on its receive threads; its own thread and the store's
+// writer threads run SCHED_OTHER by design). Without the permission (root, CAP_SYS_NICE or
+// RLIMIT_RTPRIO) it falls back to normal scheduling and says so.
 // --delivery-probe adds a listener reader per stream to split the latency (see DeliveryProbe).
+// --keep-cpus-awake runs SCHED_IDLE spinners in the recorder's process for the run (shared/dds/keep_awake.hpp).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -29,6 +32,7 @@
 
 #include "console/dds/dds_recorder.hpp"
 #include "console/dds/latency_histogram.hpp"
+#include "shared/dds/keep_awake.hpp"
 #include "shared/dds/topics.hpp"
 #include "shared/msg/s2d_convert.hpp"
 #include "tests/dds_record/child_process.hpp"
@@ -46,6 +50,7 @@ struct BenchConfig {
   std::string db;
   bool keep_db = false;
   bool realtime = true;         // --scheduling realtime|normal
+  bool keep_cpus_awake = false;  // --keep-cpus-awake
   bool delivery_probe = false;  // --delivery-probe
 };
 BenchConfig g_cfg;
@@ -109,10 +114,9 @@ int run_publisher(const BenchConfig& c) {
     ev.write(msg::to_msg(e));
   };
   send_event("started", 0.0, "{\"kind\":\"stair\",\"seed\":1,\"rate_hz\":500}");
-  // The recorder refuses stream samples of a trial whose `started` it has not taken yet (counted as
-  // hostile, unknown trial). The reliable event can reach its reader after the first best-effort
-  // samples, or land between the recorder's take of events and of telemetry: wait until it is
-  // acknowledged and the recorder has had time to open the trial, so the counts measure the link.
+  // The recorder holds stream samples that come before their trial's `started` and replays them
+  // once it has opened the trial; waiting until the event is acknowledged and the trial open keeps
+  // the measurement to the link itself.
   dds_wait_for_acks(ev.get(), DDS_SECS(5));
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   const auto start = std::chrono::steady_clock::now();
@@ -163,7 +167,8 @@ int run_publisher(const BenchConfig& c) {
 // --delivery-probe: a second reader per stream in the recorder's participant whose listener runs on
 // Cyclone's receive thread at delivery. It splits the one-way latency into the writer's call
 // (stamp_ns -> Cyclone's source timestamp, taken inside dds_write), the way to delivery into the
-// reader cache, and what the recorder adds (its thread waking up and taking the sample).
+// reader cache, and what the recorder adds (its own listener runs on the same receive thread, so
+// about the other reader's delivery and take).
 struct ProbeStream {
   std::mutex m;
   console::LatencyHistogram to_write_call;  // stamp_ns -> source_timestamp
@@ -240,6 +245,8 @@ void BM_DdsLinkTelemetry500HzRoi30Hz(benchmark::State& state) {
                             std::to_string(c.duration_s), "--telemetry-hz", std::to_string(c.telemetry_hz),
                             "--roi-hz", std::to_string(c.roi_hz), "--scheduling",
                             c.realtime ? "realtime" : "normal"});
+    std::unique_ptr<dds::KeepCpusAwake> awake;
+    if (c.keep_cpus_awake) awake = std::make_unique<dds::KeepCpusAwake>();
     dds::Participant pp(c.domain);
     // The receive threads exist now; the recorder's threads inherit this thread's scheduling.
     dds::RealtimeResult recv_rt;
@@ -266,7 +273,7 @@ void BM_DdsLinkTelemetry500HzRoi30Hz(benchmark::State& state) {
     while (rec.stats().telemetry_writers == 0 || rec.stats().roi_writers == 0 ||
            rec.stats().event_writers == 0)
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    const double cpu0 = process_cpu_s();
+    const double cpu0 = process_cpu_s() - (awake ? awake->cpu_s() : 0.0);  // spinners left out
     const auto t0 = std::chrono::steady_clock::now();
     pub.write_line("go");
     std::optional<std::string> sent;
@@ -275,7 +282,7 @@ void BM_DdsLinkTelemetry500HzRoi30Hz(benchmark::State& state) {
     }
     while (rec.stats().closed_trials < 1) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double cpu_s = process_cpu_s() - cpu0;
+    const double cpu_s = process_cpu_s() - (awake ? awake->cpu_s() : 0.0) - cpu0;
     rec.stop();
     if (probe) probe->stop();
     pub.wait(std::chrono::seconds(10));
@@ -318,8 +325,9 @@ void BM_DdsLinkTelemetry500HzRoi30Hz(benchmark::State& state) {
         "%lld)\n"
         "  publisher late ticks (>1 ms) %ld; CPU: recorder process %.1f%% of a core, publisher "
         "%.1f%%\n"
-        "  scheduling (%s requested): publisher writing thread %s, recorder threads %s; Cyclone "
-        "receive threads SCHED_FIFO: publisher %d of %d, recorder %d of %d\n",
+        "  scheduling (%s requested): publisher writing thread %s, thread creating the recorder %s; "
+        "Cyclone receive threads (the recorder's stream listeners) SCHED_FIFO: publisher %d of %d, "
+        "recorder %d of %d; CPUs kept awake: %s\n",
         c.duration_s, wall_s, c.telemetry_hz, c.roi_hz, jpeg_bytes / 1000.0, tel_sent,
         static_cast<long long>(tr.received.telemetry),
         static_cast<long long>(tel_sent - tr.received.telemetry),
@@ -334,7 +342,8 @@ void BM_DdsLinkTelemetry500HzRoi30Hz(benchmark::State& state) {
         static_cast<long long>(s.hostile.total()), static_cast<long long>(s.hostile.out_of_order), late,
         100.0 * cpu_s / wall_s, 100.0 * pub_cpu_s / wall_s, c.realtime ? "realtime" : "normal",
         pub_writer_rt ? "SCHED_FIFO" : "normal", recorder_rt ? "SCHED_FIFO" : "normal", pub_recv_raised,
-        pub_recv_raised + pub_recv_refused, recv_rt.raised, recv_rt.raised + recv_rt.refused);
+        pub_recv_raised + pub_recv_refused, recv_rt.raised, recv_rt.raised + recv_rt.refused,
+        awake ? "yes (their CPU not counted above)" : "no");
     if (probe) {
       for (auto [name, st] : {std::pair<const char*, ProbeStream*>{"telemetry", &probe->telemetry()},
                               std::pair<const char*, ProbeStream*>{"ROI", &probe->roi()}}) {
@@ -390,6 +399,8 @@ int main(int argc, char** argv) {
       g_cfg.keep_db = true;
     else if (k == "--delivery-probe")
       g_cfg.delivery_probe = true;
+    else if (k == "--keep-cpus-awake")
+      g_cfg.keep_cpus_awake = true;
     else if (k == "--scheduling") {
       const std::string v = value();
       if (v != "realtime" && v != "normal") {

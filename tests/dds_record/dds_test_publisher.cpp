@@ -1,10 +1,13 @@
 // The tests' stand-in for an agent: a separate process that publishes one trial of trial_script.hpp
 // over DDS (started, telemetry, truth, ROI, events, finished), or the same trial without an end until
-// it is killed ("hang"), or the hostile mix ("hostile"). It prints "ready" once its writers have
-// matched the recorder's readers and waits for "go" on stdin, so no best-effort sample is sent before
-// anyone listens.
-//   dds_test_publisher --domain D --mode trial|hang|hostile [--uid U] [--iterations N] [--linger-s S]
-//                      [--no-match] [--status]
+// it is killed ("hang"), or the hostile mix ("hostile"), or the trial with its first --early
+// iterations published before its `started` ("early": as when the reliable event reaches the
+// recorder after the best-effort streams), optionally with a pause of --start-delay-ms before the
+// `started` (the trial's clock resumes after it). It prints "ready" once its writers have matched the
+// recorder's readers and waits for "go" on stdin, so no best-effort sample is sent before anyone
+// listens.
+//   dds_test_publisher --domain D --mode trial|hang|hostile|early [--uid U] [--iterations N]
+//                      [--early K] [--start-delay-ms D] [--linger-s S] [--no-match] [--status]
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -163,6 +166,23 @@ void run_trial(Link& l, std::uint64_t uid, long iterations) {
   l.event(uid, test::iteration_t_s(static_cast<int>(iterations)), "finished", "arrived", test::kSummaryJson);
 }
 
+void run_early(Link& l, std::uint64_t uid, long iterations, int early, int start_delay_ms) {
+  auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < iterations; ++i) {
+    if (i == early) {
+      if (start_delay_ms > 0) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(start_delay_ms));
+        start = std::chrono::steady_clock::now() -
+                std::chrono::microseconds(static_cast<std::int64_t>(i * test::kDt * 1e6));
+      }
+      l.event(uid, 0.0, "started", "stair trial", test::trial_config_json(7));
+    }
+    pace(start, i);
+    publish_iteration(l, uid, i);
+  }
+  l.event(uid, test::iteration_t_s(static_cast<int>(iterations)), "finished", "arrived", test::kSummaryJson);
+}
+
 void run_hostile(Link& l, std::uint64_t uid) {
   using namespace test;
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -248,6 +268,8 @@ int main(int argc, char** argv) {
   double linger_s = 0.3;
   bool need_match = true;
   bool with_status = false;
+  int early = 0;
+  int start_delay_ms = 0;
   for (int a = 1; a < argc; ++a) {
     const std::string k = argv[a];
     auto next = [&]() -> std::string { return a + 1 < argc ? argv[++a] : ""; };
@@ -265,13 +287,20 @@ int main(int argc, char** argv) {
       need_match = false;
     else if (k == "--status")
       with_status = true;
+    else if (k == "--early")
+      early = std::stoi(next());
+    else if (k == "--start-delay-ms")
+      start_delay_ms = std::stoi(next());
     else {
       std::fprintf(stderr, "dds_test_publisher: unknown argument %s\n", k.c_str());
       return 2;
     }
   }
-  if (domain < 0 || (mode != "trial" && mode != "hang" && mode != "hostile")) {
-    std::fprintf(stderr, "dds_test_publisher: --domain D --mode trial|hang|hostile\n");
+  if (domain < 0 || (mode != "trial" && mode != "hang" && mode != "hostile" && mode != "early") ||
+      (mode == "early" && (early <= 0 || early >= iterations)) || start_delay_ms < 0) {
+    std::fprintf(stderr,
+                 "dds_test_publisher: --domain D --mode trial|hang|hostile|early (early: 0 < --early < "
+                 "--iterations, --start-delay-ms >= 0)\n");
     return 2;
   }
   Link link(domain);
@@ -290,6 +319,7 @@ int main(int argc, char** argv) {
   if (mode == "trial") run_trial(link, uid, iterations);
   if (mode == "hang") run_trial(link, uid, -1);
   if (mode == "hostile") run_hostile(link, uid);
+  if (mode == "early") run_early(link, uid, iterations, early, start_delay_ms);
   dds_wait_for_acks(link.events.get(), DDS_SECS(5));
   std::cout << "done" << std::endl;
   std::this_thread::sleep_for(std::chrono::milliseconds(static_cast<int>(linger_s * 1000)));

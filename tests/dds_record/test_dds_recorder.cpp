@@ -1,5 +1,5 @@
 // The DDS recorder over real Cyclone DDS on loopback, with a real SQLite file and a separate
-// publisher process (dds_test_publisher). Domain ids 150, 152-153, 157-158 belong to this file.
+// publisher process (dds_test_publisher). Domain ids 150, 152-153, 157-158, 170-172 belong to this file.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -18,6 +18,8 @@ using namespace s2d;
 using namespace std::chrono_literals;
 using console::DdsRecorder;
 using console::DdsRecorderOptions;
+using console::DdsRecorderStats;
+using console::TrialRecording;
 using test::ChildProcess;
 
 namespace {
@@ -302,5 +304,124 @@ TEST(DdsRecorder, RecorderStartedMidTrialRecordsTheRestAndItsInterruption) {
   ASSERT_GE(tel.size(), 100u);
   EXPECT_GT(tel.front().t_s, 2.0);  // what came before recording began is not invented
   for (const auto& s : tel) expect_telemetry_equal(s, test::expected_telemetry(iteration_of(s.t_s)));
+  EXPECT_TRUE(db::check_store(db).ok());
+}
+
+// One trial from the publisher's "early" mode: its first `early` iterations go out before `started`
+// (which waits `start_delay_ms` more); the recorder is stopped once the trial has closed.
+struct EarlyRun {
+  DdsRecorderStats stats;
+  TrialRecording trial;
+};
+void record_early(int domain, const DdsRecorderOptions& o, int iterations, int early, int start_delay_ms,
+                  EarlyRun* out) {
+  dds::Participant pp(domain);
+  DdsRecorder rec(pp, o);
+  std::vector<std::string> args{"--iterations", std::to_string(iterations), "--early", std::to_string(early)};
+  if (start_delay_ms > 0) args.insert(args.end(), {"--start-delay-ms", std::to_string(start_delay_ms)});
+  ChildProcess pub(publisher(domain, "early", args));
+  ASSERT_NO_FATAL_FAILURE(start_publishing(pub, rec));
+  ASSERT_TRUE(pub.wait_for_line("done", 30s)) << pub.output_so_far();
+  ASSERT_TRUE(test::wait_until([&] { return rec.stats().closed_trials == 1; }, 10s));
+  rec.stop();
+  out->stats = rec.stats();
+  out->trial = rec.trials().at(0);
+}
+
+// Stream samples that come before their trial's `started` (reliable events, best-effort streams: the
+// order between topics is not guaranteed) are held and replayed into the trial, not counted as hostile.
+TEST(DdsRecorder, SamplesBeforeTheirStartedAreHeldAndReplayedInOrder) {
+  constexpr int kDomain = 170;
+  constexpr int kIterations = 200;
+  constexpr int kEarly = 30;  // iterations 0..29 (telemetry, truth, frames 0..2) before `started`
+  const std::string db = test::fresh_db_path("early");
+  EarlyRun run;
+  ASSERT_NO_FATAL_FAILURE(record_early(kDomain, recorder_options(db), kIterations, kEarly, 0, &run));
+  const auto& s = run.stats;
+  constexpr int kEarlyFrames = (kEarly + test::kFrameEvery - 1) / test::kFrameEvery;
+  // Everything sent before `started` was taken before it; samples taken after it but before the
+  // trial opened in the store are held too.
+  EXPECT_GE(s.held_replayed, kEarly + kEarlyFrames);
+  EXPECT_EQ(s.held_overflow, 0);
+  EXPECT_EQ(s.hostile.total(), 0);
+  EXPECT_EQ(s.hostile.unknown_trial, 0);
+  const auto& tr = run.trial;
+  EXPECT_EQ(tr.status, db::TrialStatus::finished);
+  EXPECT_EQ(tr.received.telemetry, kIterations);
+  EXPECT_EQ(tr.telemetry_seq_gaps, 0);
+  EXPECT_EQ(tr.telemetry_late, 0);  // replayed in the order taken
+  EXPECT_EQ(tr.frame_seq_gaps, 0);
+
+  auto store = db::TrialStore::open(db, db::TrialStore::Access::read_only);
+  const auto tel = store.telemetry(tr.trial_id);
+  ASSERT_EQ(tel.size(), static_cast<std::size_t>(kIterations));
+  for (int i = 0; i < kIterations; ++i)
+    expect_telemetry_equal(tel[static_cast<std::size_t>(i)], test::expected_telemetry(i));
+  const auto frames = store.frames(tr.trial_id);
+  ASSERT_EQ(frames.size(), static_cast<std::size_t>(kIterations / test::kFrameEvery));
+  for (std::size_t k = 0; k < frames.size(); ++k) EXPECT_EQ(frames[k].data, test::expected_frame(k).data);
+  // Truth (no trial id) taken while no trial was open is held as well.
+  EXPECT_EQ(store.truth(tr.trial_id).size(), static_cast<std::size_t>(kIterations / test::kTruthEvery));
+  std::vector<std::string> kinds;
+  for (const auto& e : store.events(tr.trial_id)) kinds.push_back(e.kind);
+  EXPECT_EQ(kinds, (std::vector<std::string>{"started", "transition", "finished"}));
+  EXPECT_TRUE(db::check_store(db).ok());
+}
+
+// A `started` that comes after the hold has aged out: the held samples count as an unknown trial
+// and the trial records from the first sample after it, the loss visible as seq gaps.
+TEST(DdsRecorder, SamplesHeldLongerThanTheHoldCountAsUnknownTrial) {
+  constexpr int kDomain = 171;
+  constexpr int kIterations = 200;
+  constexpr int kEarly = 30;
+  const std::string db = test::fresh_db_path("early_aged");
+  auto o = recorder_options(db);
+  o.hold_s = 0.5;  // judged when the `started` is taken, 1.5 s after the early samples
+  EarlyRun run;
+  ASSERT_NO_FATAL_FAILURE(record_early(kDomain, o, kIterations, kEarly, 1500, &run));
+  const auto& s = run.stats;
+  constexpr int kEarlyFrames = (kEarly + test::kFrameEvery - 1) / test::kFrameEvery;
+  constexpr int kEarlyTruth = (kEarly + test::kTruthEvery - 1) / test::kTruthEvery;
+  EXPECT_EQ(s.hostile.unknown_trial, kEarly + kEarlyFrames);
+  EXPECT_EQ(s.hostile.total(), s.hostile.unknown_trial);
+  EXPECT_EQ(s.held_overflow, 0);
+  EXPECT_GE(s.truth_outside_trial, kEarlyTruth);
+  const auto& tr = run.trial;
+  EXPECT_EQ(tr.status, db::TrialStatus::finished);
+  EXPECT_EQ(tr.received.telemetry, kIterations - kEarly);
+  EXPECT_EQ(tr.telemetry_seq_gaps, kEarly);
+  EXPECT_EQ(tr.frame_seq_gaps, kEarlyFrames);
+  auto store = db::TrialStore::open(db, db::TrialStore::Access::read_only);
+  const auto tel = store.telemetry(tr.trial_id);
+  ASSERT_EQ(tel.size(), static_cast<std::size_t>(kIterations - kEarly));
+  for (std::size_t k = 0; k < tel.size(); ++k)
+    expect_telemetry_equal(tel[k], test::expected_telemetry(kEarly + static_cast<int>(k)));
+  EXPECT_TRUE(db::check_store(db).ok());
+}
+
+// The hold is bounded in count: beyond it samples are dropped and counted apart (not hostile).
+TEST(DdsRecorder, SamplesBeyondTheHoldBoundAreCountedAsOverflow) {
+  constexpr int kDomain = 172;
+  constexpr int kIterations = 200;
+  constexpr int kEarly = 30;
+  constexpr int kHeld = 10;  // telemetry 0..8 and frame 0, in the order they came
+  const std::string db = test::fresh_db_path("early_overflow");
+  auto o = recorder_options(db);
+  o.max_held_per_trial = kHeld;
+  EarlyRun run;
+  ASSERT_NO_FATAL_FAILURE(record_early(kDomain, o, kIterations, kEarly, 0, &run));
+  const auto& s = run.stats;
+  constexpr int kEarlyFrames = (kEarly + test::kFrameEvery - 1) / test::kFrameEvery;
+  EXPECT_EQ(s.held_replayed, kHeld);
+  EXPECT_GE(s.held_overflow, kEarly + kEarlyFrames - kHeld);
+  EXPECT_EQ(s.hostile.total(), 0);
+  const auto& tr = run.trial;
+  EXPECT_EQ(tr.telemetry_seq_gaps + tr.received.telemetry, kIterations);
+  EXPECT_LE(tr.received.telemetry, kIterations - (kEarly - (kHeld - 1)));
+  auto store = db::TrialStore::open(db, db::TrialStore::Access::read_only);
+  const auto tel = store.telemetry(tr.trial_id);
+  ASSERT_EQ(static_cast<std::int64_t>(tel.size()), tr.received.telemetry);
+  for (int i = 0; i < kHeld - 1; ++i)
+    expect_telemetry_equal(tel[static_cast<std::size_t>(i)], test::expected_telemetry(i));
   EXPECT_TRUE(db::check_store(db).ok());
 }
