@@ -90,20 +90,28 @@ void stuck_update(const StairParams& p, StairState& s, const StairInputs& in, do
   s.stuck = stuck;
 }
 
+// A timed phase ends at the iteration nearest its nominal end. The cadence's durations are whole
+// numbers of periods at every tested rate (1.0 s = 15 periods at 15 Hz), so `elapsed >= duration`
+// would flip between N and N + 1 iterations on microseconds of loop jitter or float rounding: a burst
+// 1/15 s longer carries the robot ~2 cm further and can move the arrival by a whole cadence cycle.
+bool reached(double elapsed_s, double duration_s, double period_s) {
+  return elapsed_s >= duration_s - 0.5 * period_s;
+}
+
 void up_step(const StairParams& p, StairState& s, const StairInputs& in, double t, double dt,
              StairOutput& out) {
   bool settled = true;
   double v = s.stuck ? p.stuck_speed_mps : p.climb_speed_mps;
   if (p.cadence == Cadence::settle) {
     const double since = t - s.cadence_start_t_s;
-    if (s.in_burst && since >= p.burst_s) {
+    if (s.in_burst && reached(since, p.burst_s, dt)) {
       s.in_burst = false;
       s.cadence_start_t_s = t;
-    } else if (!s.in_burst && since >= p.stop_s) {
+    } else if (!s.in_burst && reached(since, p.stop_s, dt)) {
       s.in_burst = true;
       s.cadence_start_t_s = t;
     }
-    settled = !s.in_burst && t - s.cadence_start_t_s >= p.settle_delay_s;
+    settled = !s.in_burst && reached(t - s.cadence_start_t_s, p.settle_delay_s, dt);
     if (!s.in_burst) v = 0.0;
   }
   if (v > 0.0) stuck_update(p, s, in, dt, t, out);
@@ -156,7 +164,7 @@ StairOutput stair_step(const StairParams& p, StairState& s, const StairInputs& i
       break;
     case StairPhase::SUMMIT_STOP:
       out.command = stop();
-      if (in_phase >= p.summit_stop_s) {
+      if (reached(in_phase, p.summit_stop_s, dt)) {
         if (p.summit_back_m > 0.0)
           enter(s, StairPhase::SUMMIT_BACK, in, t, out, "hold done, re-centring back");
         else
@@ -169,7 +177,7 @@ StairOutput stair_step(const StairParams& p, StairState& s, const StairInputs& i
       break;
     case StairPhase::SUMMIT_STOP2:
       out.command = stop();
-      if (in_phase >= p.summit_stop_s) enter(s, StairPhase::SUMMIT_SHIFT, in, t, out, "hold done");
+      if (reached(in_phase, p.summit_stop_s, dt)) enter(s, StairPhase::SUMMIT_SHIFT, in, t, out, "hold done");
       break;
     case StairPhase::SUMMIT_SHIFT:
       // Forward until the body is level (rear feet up on the top), at most summit_shift_max_m.

@@ -178,6 +178,34 @@ TEST(StairTraversal, FullSequenceFromArrivalToExit) {
   EXPECT_EQ(phases, expected);
 }
 
+// The cadence's 1.0 s burst and 2.0 s stop are whole numbers of periods at 15 Hz: each phase must end
+// at the iteration nearest its nominal end, whatever microseconds of jitter the loop's clock carries
+// (real time) or its float rounding (lockstep), so a burst is always 15 iterations and a stop 30.
+TEST(StairTraversal, CadencePhasesLastTheNearestWholeNumberOfPeriodsDespiteJitter) {
+  for (const double jitter_s : {0.0, 2e-6, -2e-6, 0.004, -0.004}) {
+    StairParams p;
+    StairState s;
+    std::vector<int> burst_iterations, stop_iterations;
+    int run = 0;
+    bool moving = true;
+    for (int i = 0; i < 15 * 12; ++i) {
+      const double t = i / 15.0 + ((i % 2 == 0) ? jitter_s : -jitter_s);
+      const StairOutput o = stair_step(p, s, at(-26.0, 0.01 * i), t);  // deep pitch: never arrives
+      const bool now_moving = o.command.kind == SportCommandKind::move;
+      if (now_moving != moving) {
+        (moving ? burst_iterations : stop_iterations).push_back(run);
+        run = 0;
+        moving = now_moving;
+      }
+      ++run;
+    }
+    ASSERT_GE(burst_iterations.size(), 3u) << "jitter " << jitter_s;
+    ASSERT_GE(stop_iterations.size(), 3u) << "jitter " << jitter_s;
+    for (int n : burst_iterations) EXPECT_EQ(n, 15) << "jitter " << jitter_s;
+    for (int n : stop_iterations) EXPECT_EQ(n, 30) << "jitter " << jitter_s;
+  }
+}
+
 TEST(StairTraversal, WatchdogForcesTheTransitionAndIsLogged) {
   StairRun r;
   r.feed(19.0, 15.0, [](double) { return -5.0; });  // never a deep climb
