@@ -36,7 +36,7 @@ struct StairParams {
   double four_foot_gate_s = 0.3;           // for that long
   double contact_threshold = 24.0;         // foot-force contact threshold, sensor units (Table 2)
   // After arrival.
-  double summit_stop_s = 1.5;              // SUMMIT_STOP hold
+  double summit_stop_s = 3.5;              // SUMMIT_STOP hold, s (not in Table 2; params.json)
   double summit_back_m = 0.0;              // optional SUMMIT_BACK micro-retreat (0 = skip)
   double summit_shift_level_deg = 4.0;     // SUMMIT_SHIFT moves forward until |pitch| below this
   double summit_shift_max_m = 0.15;        // and at most this far

@@ -180,7 +180,8 @@ StairOutput stair_step(const StairParams& p, StairState& s, const StairInputs& i
       if (reached(in_phase, p.summit_stop_s, dt)) enter(s, StairPhase::SUMMIT_SHIFT, in, t, out, "hold done");
       break;
     case StairPhase::SUMMIT_SHIFT:
-      // Forward until the body is level (rear feet up on the top), at most summit_shift_max_m.
+      // Towards level, at most summit_shift_max_m: nose-up (negative pitch), the rear feet are still
+      // below the top, so walk them up; nose-down, the front feet are past the far edge, so back off.
       if (std::abs(in.pitch_deg) < p.summit_shift_level_deg) {
         out.command = stop();
         enter(s, StairPhase::SUMMIT_TURN, in, t, out, fmt::format("level ({:.1f} deg)", in.pitch_deg));
@@ -188,7 +189,7 @@ StairOutput stair_step(const StairParams& p, StairState& s, const StairInputs& i
         out.command = stop();
         enter(s, StairPhase::SUMMIT_TURN, in, t, out, "shift limit reached");
       } else {
-        out.command = move(p.summit_shift_speed_mps);
+        out.command = move(in.pitch_deg < 0.0 ? p.summit_shift_speed_mps : -p.summit_shift_speed_mps);
       }
       break;
     case StairPhase::SUMMIT_TURN: {

@@ -75,12 +75,15 @@ void touchdown(const SimModel& m, SimState& s, int i, bool squaring) {
 
   const double drop = f.liftoff_height_m - tp.height_m;
   if ((i == kFR || i == kFL) && drop > rm.attitude.blind_drop_tolerance_m && !s.fallen &&
-      s.ground_speed_mps > rm.attitude.stumble_speed_mps && s.pitch_rad > deg_to_rad(-5.0)) {
-    // A blind step down at walking speed: the trot trips and the body pitches into the step.
+      (s.ground_speed_mps > rm.attitude.stumble_speed_mps || -s.ax_mps2 > rm.attitude.stumble_braking_mps2) &&
+      s.pitch_rad > deg_to_rad(-5.0)) {
+    // A blind step down at walking speed, or while braking (the brake dives the nose onto the front
+    // legs and the one that finds no ground cannot hold the dive): the trot trips and the body pitches
+    // into the step. The deliberate descent walks down at a slow constant speed and does not.
     s.pitch_rate_rps += deg_to_rad(rm.attitude.stumble_pitch_rate_dps);
     s.events.push_back({s.t_s, "stumble", std::string(kFootNames[i]) + " foot stepped down " +
                                               std::to_string(drop) + " m at " + std::to_string(s.ground_speed_mps) +
-                                              " m/s"});
+                                              " m/s, braking " + std::to_string(std::max(0.0, -s.ax_mps2)) + " m/s^2"});
   }
   if (drop < -0.05) {
     ++s.step_ups;

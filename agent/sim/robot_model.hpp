@@ -46,6 +46,7 @@ struct GaitModel {
   double climb_rate_mps;
   double climb_reference_speed_mps;
   double climb_rate_at_rest_fraction;
+  double climb_momentum_build_s;       // walking time without a stop over which the climb's lift builds to full, s
   double height_deficit_stall_m;
   double stall_min_speed_fraction;
   double free_slope_deg;
@@ -60,6 +61,7 @@ struct AttitudeModel {
   double accel_pitch_deg_per_mps2;
   double blind_drop_tolerance_m;
   double stumble_speed_mps;
+  double stumble_braking_mps2;   // braking harder than this, a blind step down trips the trot too, m/s^2
   double stumble_pitch_rate_dps;
   double tip_pitch_deg;
   double tip_roll_deg;

@@ -61,6 +61,7 @@ struct SimState {
   double ax_mps2 = 0.0;              // forward acceleration, body frame [base]
   double ground_speed_mps = 0.0;     // actual forward speed after stalls, body frame [base]
   double stall_fraction = 1.0;       // 1 = free walking, lower while stepping up stalls [base]
+  double walking_for_s = 0.0;        // time the trot has been walking forward without a stop, s [base]
 
   // --- gait ---
   bool stepping = false;             // trot running [gait]

@@ -75,7 +75,7 @@ struct TruthSample {
 // A discrete thing that happened, with its reason. Producers: coordinator, loop driver, sim.
 struct TrialEvent {
   double t_s = 0.0;
-  std::string kind;    // transition | sub_transition | watchdog | arrival | lost_line | line_recovered |
+  std::string kind;    // transition | sub_transition | watchdog | arrival | lost_line | line_recovered | stumble |
                        // contact_begin | contact_end | fall | finished | aborted | info
   std::string detail;  // human-readable, e.g. "LINE_FOLLOW -> OBSTACLE_DETECTED: front range 0.48 m < 0.50 m"
 };

@@ -1,6 +1,7 @@
 // The stair traversal machine and its arrival rule on hand-made inputs (Section 4.4, Table 2).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 
 #include "agent/nav/stair_arrival.hpp"
@@ -203,6 +204,24 @@ TEST(StairTraversal, CadencePhasesLastTheNearestWholeNumberOfPeriodsDespiteJitte
     ASSERT_GE(stop_iterations.size(), 3u) << "jitter " << jitter_s;
     for (int n : burst_iterations) EXPECT_EQ(n, 15) << "jitter " << jitter_s;
     for (int n : stop_iterations) EXPECT_EQ(n, 30) << "jitter " << jitter_s;
+  }
+}
+
+// SUMMIT_SHIFT walks towards level: forward while nose-up (rear feet still below the top), backward
+// while nose-down (front feet past the far edge), never further off the top.
+TEST(StairTraversal, SummitShiftWalksTowardsLevel) {
+  for (const double settled_pitch_deg : {-9.0, 9.0}) {
+    StairRun r;
+    for (int i = 0; i < 400 && r.s.phase != StairPhase::SUMMIT_SHIFT; ++i)
+      r.feed(0.05, 20.0, [&](double t) { return t < 4.0 ? -28.0 : settled_pitch_deg; });
+    ASSERT_EQ(r.s.phase, StairPhase::SUMMIT_SHIFT) << "pitch " << settled_pitch_deg;
+    r.feed(0.05, 20.0, [&](double) { return settled_pitch_deg; });
+    ASSERT_EQ(r.last.command.kind, SportCommandKind::move);
+    if (settled_pitch_deg < 0)
+      EXPECT_GT(r.last.command.vx_mps, 0.0);
+    else
+      EXPECT_LT(r.last.command.vx_mps, 0.0);
+    EXPECT_DOUBLE_EQ(std::abs(r.last.command.vx_mps), r.p.summit_shift_speed_mps);
   }
 }
 

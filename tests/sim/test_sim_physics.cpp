@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "tests/sim/sim_fixtures.hpp"
 
@@ -48,7 +49,77 @@ TEST(SimPhysics, WalkingOffTheFarEdgeOfL3PitchesNoseDownPastTwelve) {
   double max_imu = -90.0;
   run_for(m, s, 2.5, move(0.3), [&](const sim::SimState& x) { max_imu = std::max(max_imu, deg(x.sensors.imu_rpy_rad[1])); });
   EXPECT_GT(max_imu, 12.0);
-  EXPECT_LT(sim::truth(m, s).far_edge_m, 0.0);  // the front feet are past the far edge
+  // A front foot stepped off the top onto a lower level; at 0.3 m/s the trot trips there and falls.
+  const auto t = sim::truth(m, s);
+  const int top = static_cast<int>(m.course.platform->levels.size()) - 1;
+  EXPECT_TRUE(t.foot_level[kFR] < top || t.foot_level[kFL] < top);
+  EXPECT_TRUE(s.fallen);
+}
+
+bool stumbled(const sim::SimState& s) {
+  return std::any_of(s.events.begin(), s.events.end(), [](const auto& e) { return e.kind == "stumble"; });
+}
+
+// Below the stumble speed a blind step down off the top trips the trot only while it brakes (robot.json
+// attitude.stumble_braking_mps2): a late arrival's stop carries the front feet over the far edge as it
+// brakes and falls; walking down at a slow constant speed (the descent) does not trip.
+TEST(SimPhysics, SteppingOffTheTopWhileBrakingTripsButASlowConstantWalkDoesNot) {
+  const auto m = model_at("stair", {4.3, 0.9}, -90);
+  ASSERT_LT(0.15, m.robot.attitude.stumble_speed_mps);
+  const int top = static_cast<int>(m.course.platform->levels.size()) - 1;
+  // Walk at 0.15 m/s (below the stumble speed) from the middle of the top towards the far edge and stop
+  // at body positions 2.5 mm apart, i.e. at every phase of the trot: where the stop carries a front
+  // foot over the edge early enough, it steps down while still braking.
+  int stepped_off = 0, tripped_and_fell = 0;
+  for (double stop_at_m = 0.50; stop_at_m <= 0.56; stop_at_m += 0.0025) {
+    auto ms = model_at("stair", on_climb_axis(0.42), -90);
+    sim::SimState s = sim::init_state(ms, 5);
+    bool tripped = false;
+    for (int k = 0; k < 5000 && 1.35 - s.pose.position_m.y < stop_at_m; ++k) {
+      if (k % 50 == 0) sim::send_command(ms, s, move(0.15));
+      sim::step(ms, s, sim::kStep_s);
+      tripped = tripped || stumbled(s);
+    }
+    ASSERT_FALSE(tripped) << "a walk below the stumble speed tripped (stop at " << stop_at_m << " m)";
+    run_for(ms, s, 2.0, stop(), [&](const sim::SimState& x) { tripped = tripped || stumbled(x); });
+    const auto t = sim::truth(ms, s);
+    if (t.foot_level[kFR] < top || t.foot_level[kFL] < top) ++stepped_off;
+    if (tripped && s.fallen) ++tripped_and_fell;
+  }
+  EXPECT_GT(stepped_off, 0);
+  EXPECT_GT(tripped_and_fell, 0);
+  std::printf("stopped from 0.15 m/s at 25 positions: %d stepped off the far edge, %d tripped and fell\n",
+              stepped_off, tripped_and_fell);
+  {
+    sim::SimState s = sim::init_state(m, 5);
+    bool tripped = false;
+    run_for(m, s, 3.0, move(0.10), [&](const sim::SimState& x) { tripped = tripped || stumbled(x); });
+    const auto t = sim::truth(m, s);
+    ASSERT_TRUE(t.foot_level[kFR] < top || t.foot_level[kFL] < top) << "never reached the far edge";
+    EXPECT_FALSE(tripped);
+    EXPECT_FALSE(s.fallen);
+  }
+}
+
+// The climb's lift builds with walking time (robot.json gait.climb_momentum_build_s): at the same
+// speed and the same height deficit, a trot that has been walking for seconds raises the body faster
+// than one that has just started (a climb-settle burst), and the gap closes once the build time passed.
+TEST(SimPhysics, ClimbLiftBuildsUpWithWalkingTimeWithoutAStop) {
+  const auto m = model_at("stair", {4.3, 0.9}, -90);
+  auto lift_after = [&](double walking_for_s) {
+    sim::SimState s = sim::init_state(m, 7);
+    s.mode = sim::SportMode::locomotion;
+    s.target_vx_mps = s.vx_mps = 0.3;
+    s.walking_for_s = walking_for_s;
+    const double z0 = s.z_m - 0.10;  // the body lags its feet by 10 cm: legs lifting onto a riser
+    s.z_m = z0;
+    sim::base_update(m, s, 0.01);
+    return s.z_m - z0;
+  };
+  const double build_s = m.robot.gait.climb_momentum_build_s;
+  EXPECT_GT(lift_after(2.0 * build_s), 1.5 * lift_after(0.0));
+  EXPECT_GT(lift_after(2.0 * build_s), lift_after(0.5 * build_s));
+  EXPECT_DOUBLE_EQ(lift_after(2.0 * build_s), lift_after(3.0 * build_s));
 }
 
 TEST(SimPhysics, RealClimbGivesOneDeepNoseUpExcursionThenLevelOnL3) {
