@@ -93,7 +93,7 @@ StairParams parse_stair(const JsonObject& o) {
                "recovery_margin_deg", "min_climb_s", "stuck_window_s", "stuck_displacement_m", "stuck_speed_mps",
                "watchdog_s", "peak_hysteresis_deg", "arrival_rule", "absolute_arrival_pitch_deg", "four_foot_gate",
                "four_foot_gate_s", "contact_threshold", "summit_stop_s", "summit_back_m", "summit_shift_level_deg",
-               "summit_shift_max_m", "summit_shift_speed_mps", "summit_turn_rate_rps", "yaw_forward_mps",
+               "summit_shift_max_m", "summit_recentre_m", "summit_shift_speed_mps", "summit_turn_rate_rps", "yaw_forward_mps",
                "down_speed_mps", "down_nose_down_deg", "down_level_deg", "down_level_s", "down_max_m"});
   StairParams s;
   s.cadence = o.one_of("cadence", {"settle", "continuous"}) == "settle" ? Cadence::settle : Cadence::continuous;
@@ -121,6 +121,7 @@ StairParams parse_stair(const JsonObject& o) {
   s.summit_back_m = o.number("summit_back_m", 0.0, 1.0);
   s.summit_shift_level_deg = o.number("summit_shift_level_deg", 0.1, 45.0);
   s.summit_shift_max_m = o.number("summit_shift_max_m", 0.0, 1.0);
+  s.summit_recentre_m = o.number("summit_recentre_m", 0.0, 1.0);
   s.summit_shift_speed_mps = o.number("summit_shift_speed_mps", 0.01, kVxMax);
   s.summit_turn_rate_rps = o.number("summit_turn_rate_rps", 0.01, kYawMax);
   s.yaw_forward_mps = o.number("yaw_forward_mps", 0.0, 0.5);

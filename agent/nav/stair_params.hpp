@@ -36,10 +36,11 @@ struct StairParams {
   double four_foot_gate_s = 0.3;           // for that long
   double contact_threshold = 24.0;         // foot-force contact threshold, sensor units (Table 2)
   // After arrival.
-  double summit_stop_s = 3.5;              // SUMMIT_STOP hold, s (not in Table 2; params.json)
+  double summit_stop_s = 3.5;              // SUMMIT_STOP (and SUMMIT_STOP2) hold, s (not in Table 2; params.json)
   double summit_back_m = 0.0;              // optional SUMMIT_BACK micro-retreat (0 = skip)
-  double summit_shift_level_deg = 4.0;     // SUMMIT_SHIFT moves forward until |pitch| below this
+  double summit_shift_level_deg = 4.0;     // SUMMIT_SHIFT walks towards level until |pitch| below this
   double summit_shift_max_m = 0.15;        // and at most this far
+  double summit_recentre_m = 0.07;         // after backing the front feet off the far edge, back this much more
   double summit_shift_speed_mps = 0.08;
   double summit_turn_deg = -90.0;          // heading change on the top (+ left); set from the course
   double summit_turn_rate_rps = 0.6;

@@ -63,6 +63,7 @@ void enter(StairState& s, StairPhase next, const StairInputs& in, double t, Stai
   s.phase_odom_x_m = in.odom_x_m;
   s.phase_odom_y_m = in.odom_y_m;
   s.phase_yaw_rad = in.yaw_rad;
+  if (next == StairPhase::SUMMIT_SHIFT) s.shift_backed_off = s.shift_recentring = false;
 }
 
 double travelled(const StairState& s, const StairInputs& in) {
@@ -181,14 +182,31 @@ StairOutput stair_step(const StairParams& p, StairState& s, const StairInputs& i
       break;
     case StairPhase::SUMMIT_SHIFT:
       // Towards level, at most summit_shift_max_m: nose-up (negative pitch), the rear feet are still
-      // below the top, so walk them up; nose-down, the front feet are past the far edge, so back off.
-      if (std::abs(in.pitch_deg) < p.summit_shift_level_deg) {
-        out.command = stop();
-        enter(s, StairPhase::SUMMIT_TURN, in, t, out, fmt::format("level ({:.1f} deg)", in.pitch_deg));
+      // below the top, so walk them up; nose-down, the front feet are past the far edge, so back off,
+      // and once level back summit_recentre_m more: level again, the front feet stand at the edge.
+      if (s.shift_recentring) {
+        if (std::hypot(in.odom_x_m - s.recentre_odom_x_m, in.odom_y_m - s.recentre_odom_y_m) >= p.summit_recentre_m ||
+            travelled(s, in) >= p.summit_shift_max_m) {
+          out.command = stop();
+          enter(s, StairPhase::SUMMIT_TURN, in, t, out, "re-centred after backing off the far edge");
+        } else {
+          out.command = move(-p.summit_shift_speed_mps);
+        }
+      } else if (std::abs(in.pitch_deg) < p.summit_shift_level_deg) {
+        if (s.shift_backed_off && p.summit_recentre_m > 0.0) {
+          s.shift_recentring = true;
+          s.recentre_odom_x_m = in.odom_x_m;
+          s.recentre_odom_y_m = in.odom_y_m;
+          out.command = move(-p.summit_shift_speed_mps);
+        } else {
+          out.command = stop();
+          enter(s, StairPhase::SUMMIT_TURN, in, t, out, fmt::format("level ({:.1f} deg)", in.pitch_deg));
+        }
       } else if (travelled(s, in) >= p.summit_shift_max_m) {
         out.command = stop();
         enter(s, StairPhase::SUMMIT_TURN, in, t, out, "shift limit reached");
       } else {
+        if (in.pitch_deg > 0.0) s.shift_backed_off = true;
         out.command = move(in.pitch_deg < 0.0 ? p.summit_shift_speed_mps : -p.summit_shift_speed_mps);
       }
       break;

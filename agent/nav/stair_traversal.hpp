@@ -59,6 +59,9 @@ struct StairState {
   // after arrival
   double phase_odom_x_m = 0.0, phase_odom_y_m = 0.0;  // odometry at the phase start
   double phase_yaw_rad = 0.0;          // IMU yaw at the phase start
+  bool shift_backed_off = false;       // SUMMIT_SHIFT: walked backward (nose-down: front feet over the far edge)
+  bool shift_recentring = false;       // SUMMIT_SHIFT: level again after backing off, now re-centring
+  double recentre_odom_x_m = 0.0, recentre_odom_y_m = 0.0;  // odometry where re-centring began
   double down_max_pitch_deg = 0.0;     // deepest nose-down in DOWN
   double down_level_since_t_s = -1.0;  // level again since
 };

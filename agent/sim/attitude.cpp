@@ -1,8 +1,8 @@
 // Body attitude and what the IMU reports.
 // The locomotion controller levels the body only partly: body pitch ~ k x the pitch of the plane
-// through the feet (k ~ 0.55, stair-kinematics.md), reached through a lightly damped second-order
-// response, plus pitching under acceleration and the trot's oscillation. The robot tips over when
-// the nose-down pitch carries the centre of mass past the front feet.
+// through the feet (k: robot.json attitude.levelling_factor), reached through a lightly damped
+// second-order response, plus pitching under acceleration and the trot's oscillation. The robot tips
+// over when the nose-down pitch carries the centre of mass past the front feet.
 // The IMU's rpy comes from the Go2's state estimator: in motion it lags and overshoots the body, at
 // rest it settles (Section 4.4) — modelled as a second-order tracker whose bandwidth and damping
 // depend on whether the robot is moving.

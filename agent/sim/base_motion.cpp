@@ -42,13 +42,14 @@ void base_update(const SimModel& m, SimState& s, double dt) {
   const double stand = s.mode == SportMode::damping ? 0.10 : m.robot.body.standing_height_m;
   const double z_target = stand + mean_h;
   // Walking momentum carries the body up a riser; from a standstill the legs lift it slowly. The
-  // lift grows with the walk's kinetic energy (the commanded trot's speed squared) and builds up over
-  // the first climb_momentum_build_s of walking without a stop (the stance's rhythm and push-off). A
+  // lift grows with the walk's kinetic energy (the trot's forward speed before stalls, squared) and
+  // builds up over the first climb_momentum_build_s of walking forward without a stop (the stance's
+  // rhythm and push-off; below climb_momentum_min_speed_mps the trot is creeping or stopping). A
   // climb that restarts on the risers (each 1 s climb-settle burst) stays slow, so it is still lifting
   // the body when its rear feet reach the top and stops there; a climb that keeps walking lifts the
   // body as its feet rise and crosses the top near the commanded speed (Section 6.4: it walks off).
-  s.walking_for_s = s.vx_mps > g.stand_speed_mps ? s.walking_for_s + dt : 0.0;
-  const double speed_ratio = std::clamp(std::abs(s.vx_mps) / g.climb_reference_speed_mps, 0.0, 1.0);
+  s.walking_for_s = s.vx_mps > g.climb_momentum_min_speed_mps ? s.walking_for_s + dt : 0.0;
+  const double speed_ratio = std::clamp(s.vx_mps / g.climb_reference_speed_mps, 0.0, 1.0);  // backward: no lift
   const double momentum = speed_ratio * speed_ratio * std::min(1.0, s.walking_for_s / g.climb_momentum_build_s);
   const double climb_rate =
       g.climb_rate_mps * (g.climb_rate_at_rest_fraction + (1.0 - g.climb_rate_at_rest_fraction) * momentum);

@@ -75,7 +75,8 @@ void touchdown(const SimModel& m, SimState& s, int i, bool squaring) {
 
   const double drop = f.liftoff_height_m - tp.height_m;
   if ((i == kFR || i == kFL) && drop > rm.attitude.blind_drop_tolerance_m && !s.fallen &&
-      (s.ground_speed_mps > rm.attitude.stumble_speed_mps || -s.ax_mps2 > rm.attitude.stumble_braking_mps2) &&
+      (s.ground_speed_mps > rm.attitude.stumble_speed_mps ||
+       (s.vx_mps > 0.0 && -s.ax_mps2 > rm.attitude.stumble_braking_mps2)) &&
       s.pitch_rad > deg_to_rad(-5.0)) {
     // A blind step down at walking speed, or while braking (the brake dives the nose onto the front
     // legs and the one that finds no ground cannot hold the dive): the trot trips and the body pitches

@@ -59,7 +59,7 @@ RobotModel load_robot_model(const std::string& path) {
   {
     const auto o = top.object("gait");
     o.only_keys({"trot_frequency_hz", "stance_duty", "stand_speed_mps", "stand_yaw_rps", "swing_clearance_m",
-                 "min_tread_purchase_m", "edge_slip_sigma_m", "touchdown_sigma_m", "climb_rate_mps", "climb_reference_speed_mps", "climb_rate_at_rest_fraction", "climb_momentum_build_s",
+                 "min_tread_purchase_m", "edge_slip_sigma_m", "touchdown_sigma_m", "climb_rate_mps", "climb_reference_speed_mps", "climb_rate_at_rest_fraction", "climb_momentum_build_s", "climb_momentum_min_speed_mps",
                  "height_deficit_stall_m", "stall_min_speed_fraction", "free_slope_deg", "stall_slope_deg", "gait_pitch_amplitude_deg"});
     auto& g = m.gait;
     g.trot_frequency_hz = o.number("trot_frequency_hz", 0.5, 10.0);
@@ -74,6 +74,7 @@ RobotModel load_robot_model(const std::string& path) {
     g.climb_reference_speed_mps = o.number("climb_reference_speed_mps", 0.01, 3.8);
     g.climb_rate_at_rest_fraction = o.number("climb_rate_at_rest_fraction", 0.01, 1.0);
     g.climb_momentum_build_s = o.number("climb_momentum_build_s", 0.01, 30.0);
+    g.climb_momentum_min_speed_mps = o.number("climb_momentum_min_speed_mps", 0.0, 1.0);
     g.height_deficit_stall_m = o.number("height_deficit_stall_m", 0.01, 0.5);
     g.stall_min_speed_fraction = o.number("stall_min_speed_fraction", 0.0, 1.0);
     g.free_slope_deg = o.number("free_slope_deg", 0.0, 89.0);
@@ -92,6 +93,9 @@ RobotModel load_robot_model(const std::string& path) {
     a.blind_drop_tolerance_m = o.number("blind_drop_tolerance_m", 0.0, 1.0);
     a.stumble_speed_mps = o.number("stumble_speed_mps", 0.0, 5.0);
     a.stumble_braking_mps2 = o.number("stumble_braking_mps2", 0.01, 20.0);
+    if (a.stumble_braking_mps2 >= m.sport.max_accel_mps2)
+      o.fail("stumble_braking_mps2", "must be below sport.max_accel_mps2 (" + std::to_string(m.sport.max_accel_mps2) +
+                                         " m/s^2): the robot never brakes harder than that");
     a.stumble_pitch_rate_dps = o.number("stumble_pitch_rate_dps", 0.0, 5000.0);
     a.tip_pitch_deg = o.number("tip_pitch_deg", 5.0, 89.0);
     a.tip_roll_deg = o.number("tip_roll_deg", 5.0, 89.0);

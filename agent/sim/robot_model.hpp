@@ -47,6 +47,7 @@ struct GaitModel {
   double climb_reference_speed_mps;
   double climb_rate_at_rest_fraction;
   double climb_momentum_build_s;       // walking time without a stop over which the climb's lift builds to full, s
+  double climb_momentum_min_speed_mps; // slower than this forward, the trot is creeping or stopping: the build-up restarts
   double height_deficit_stall_m;
   double stall_min_speed_fraction;
   double free_slope_deg;

@@ -92,9 +92,10 @@ TEST(StairLabels, TheDescentAfterTheSummitTurnIsNotAnOvershoot) {
 }
 
 
-// Ground truth (the simulator's label): a front foot that leaves the top before the summit turn has
-// stepped off it, whether or not the front feet as a row are past the far edge; feet below the top
-// while climbing are not an overshoot; a fall without stepping off is a fall.
+// Ground truth (the simulator's label): a front foot that leaves the top over its far edge before the
+// summit turn has stepped off it, whether or not the front feet as a row are past the far edge, and it
+// is an overshoot if the robot then falls or comes to rest with it there; feet below the top while
+// climbing are not an overshoot; a fall without stepping off is a fall.
 std::vector<TruthSample> truth_levels(const std::vector<std::pair<double, std::array<std::int8_t, 4>>>& phases,
                                       double far_edge_m, double fall_from_s = 1e9) {
   std::vector<TruthSample> out;
@@ -124,6 +125,39 @@ TEST(StairTruth, AFrontFootSteppingOffTheTopIsAnOvershootEvenIfTheRowIsNotPast) 
   // The same drop with the front row 0.4 m from the far edge: a foot slipping back off the near edge.
   const auto slipped = truth_levels({{3.0, {1, 1, -1, -1}}, {6.0, {2, 2, 0, 0}}, {9.0, {1, 2, 0, 0}}}, 0.4);
   EXPECT_EQ(stair_truth_outcome(tel, slipped), std::optional<std::string>("non_arrival"));
+}
+
+// A front foot that dips over the far edge as the robot stops and is set back on the top before the
+// hold ends leaves a stable four-foot stance on the top: safe. Still there when the hold ends: the robot
+// came to rest over the edge, an overshoot even without a fall.
+TEST(StairTruth, AFootThatDipsOverTheFarEdgeAndComesBackIsSafeOneThatStaysIsAnOvershoot) {
+  const auto tel = trace({{6.0, StairPhase::UP, true, false, -20.0},
+                          {9.0, StairPhase::SUMMIT_STOP, false, true, 0.0},
+                          {9.5, StairPhase::SUMMIT_SHIFT, true, false, 0.0},
+                          {12.0, StairPhase::SUMMIT_TURN, true, false, 0.0}});
+  const auto back = truth_levels({{3.0, {1, 1, -1, -1}}, {6.0, {2, 2, 2, 2}}, {6.4, {1, 2, 2, 2}}, {12.0, {2, 2, 2, 2}}},
+                                 0.01);
+  EXPECT_EQ(stair_truth_outcome(tel, back), std::optional<std::string>("safe"));
+  const auto stays = truth_levels({{3.0, {1, 1, -1, -1}}, {6.0, {2, 2, 2, 2}}, {9.2, {1, 1, 2, 2}}, {12.0, {2, 2, 2, 2}}},
+                                  0.01);
+  EXPECT_EQ(stair_truth_outcome(tel, stays), std::optional<std::string>("overshoot"));
+  // On the top when the hold ended, then SUMMIT_SHIFT walked a front foot off and the turn began with it
+  // there: the turn pivots it over the edge.
+  const auto off_at_turn =
+      truth_levels({{3.0, {1, 1, -1, -1}}, {9.2, {2, 2, 2, 2}}, {12.0, {1, 2, 2, 2}}}, 0.01);
+  EXPECT_EQ(stair_truth_outcome(tel, off_at_turn), std::optional<std::string>("overshoot"));
+  // The trial ended during the hold, standing over the edge, without a fall.
+  const auto ended = trace({{6.0, StairPhase::UP, true, false, -20.0}, {8.0, StairPhase::SUMMIT_STOP, false, true, 10.0}});
+  const auto ended_truth = truth_levels({{3.0, {1, 1, -1, -1}}, {6.0, {2, 2, 2, 2}}, {8.0, {1, 1, 2, 2}}}, 0.01);
+  EXPECT_EQ(stair_truth_outcome(ended, ended_truth), std::optional<std::string>("overshoot"));
+  // A dip that came back, then a fall long after the summit turn: a fall, not an overshoot.
+  const auto late_fall = truth_levels({{3.0, {1, 1, -1, -1}}, {6.0, {2, 2, 2, 2}}, {6.4, {1, 2, 2, 2}}, {12.0, {2, 2, 2, 2}}},
+                                      0.01, 11.0);
+  EXPECT_EQ(stair_truth_outcome(tel, late_fall), std::optional<std::string>("fall"));
+  // The same dip and a fall before the hold ends: it tripped off the edge.
+  const auto tripped = truth_levels({{3.0, {1, 1, -1, -1}}, {6.0, {2, 2, 2, 2}}, {6.4, {1, 2, 2, 2}}, {12.0, {2, 2, 2, 2}}},
+                                    0.01, 6.3);
+  EXPECT_EQ(stair_truth_outcome(tel, tripped), std::optional<std::string>("overshoot"));
 }
 
 TEST(StairTruth, FeetBelowTheTopWhileClimbingAndAFallAreNotAnOvershoot) {

@@ -225,6 +225,28 @@ TEST(StairTraversal, SummitShiftWalksTowardsLevel) {
   }
 }
 
+// Backed off the far edge until level, SUMMIT_SHIFT backs summit_recentre_m further before the turn
+// (level again means the front feet are just back at the edge); reaching level walking forward turns at once.
+TEST(StairTraversal, SummitShiftReCentresAfterBackingOffTheFarEdge) {
+  StairRun r;
+  double x_shift = 0.0;
+  auto pitch = [&](double t) {
+    if (t < 4.0) return -28.0;
+    if (r.s.phase != StairPhase::SUMMIT_SHIFT) return 9.0;  // stopped with the front feet one level down
+    return r.x > x_shift - 0.05 ? 9.0 : 0.5;                 // level once backed 5 cm
+  };
+  for (int i = 0; i < 400 && r.s.phase != StairPhase::SUMMIT_SHIFT; ++i) r.feed(0.05, 20.0, pitch);
+  ASSERT_EQ(r.s.phase, StairPhase::SUMMIT_SHIFT);
+  x_shift = r.x;
+  for (int i = 0; i < 400 && r.s.phase == StairPhase::SUMMIT_SHIFT; ++i) {
+    r.feed(0.05, 20.0, pitch);
+    if (r.s.phase == StairPhase::SUMMIT_SHIFT) EXPECT_LT(r.last.command.vx_mps, 0.0);
+  }
+  ASSERT_EQ(r.s.phase, StairPhase::SUMMIT_TURN);
+  // Backed 5 cm to level, then the re-centring distance (to within two periods of travel).
+  EXPECT_NEAR(x_shift - r.x, 0.05 + r.p.summit_recentre_m, 2.0 * r.p.summit_shift_speed_mps / 20.0);
+}
+
 TEST(StairTraversal, WatchdogForcesTheTransitionAndIsLogged) {
   StairRun r;
   r.feed(19.0, 15.0, [](double) { return -5.0; });  // never a deep climb

@@ -3,13 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "tests/sim/sim_fixtures.hpp"
 
 namespace s2d {
 namespace {
 
+using test::model;
 using test::model_at;
 using test::move;
 using test::run_for;
@@ -62,43 +62,65 @@ bool stumbled(const sim::SimState& s) {
 
 // Below the stumble speed a blind step down off the top trips the trot only while it brakes (robot.json
 // attitude.stumble_braking_mps2): a late arrival's stop carries the front feet over the far edge as it
-// brakes and falls; walking down at a slow constant speed (the descent) does not trip.
+// brakes and falls; walking off at a slow constant speed (the descent's speed) does not trip.
 TEST(SimPhysics, SteppingOffTheTopWhileBrakingTripsButASlowConstantWalkDoesNot) {
   const auto m = model_at("stair", {4.3, 0.9}, -90);
-  ASSERT_LT(0.15, m.robot.attitude.stumble_speed_mps);
-  const int top = static_cast<int>(m.course.platform->levels.size()) - 1;
-  // Walk at 0.15 m/s (below the stumble speed) from the middle of the top towards the far edge and stop
-  // at body positions 2.5 mm apart, i.e. at every phase of the trot: where the stop carries a front
-  // foot over the edge early enough, it steps down while still braking.
+  const auto& pf = *m.course.platform;
+  const int top = static_cast<int>(pf.levels.size()) - 1;
+  const double walk_mps = 0.15;
+  ASSERT_LT(walk_mps, m.robot.attitude.stumble_speed_mps);
+  // Climbing south from the north side: the far edge of the top is at y = centre - half size. The body
+  // origin is the foot rows' midpoint, so the front feet reach the edge at half the foot span before it.
+  const double far_edge_y = pf.center_m.y - pf.top_half_size_m();
+  const double feet_at_edge_y = far_edge_y + m.robot.body.foot_span_x_m / 2;
+  auto front_off = [&](const sim::SimState& s) {
+    const auto t = sim::truth(m, s);
+    return t.foot_level[kFR] < top || t.foot_level[kFL] < top;
+  };
+  // Walk towards the far edge and stop with the body 0-6 cm short of where the front feet reach it, in
+  // 2.5 mm steps (every phase of the trot): where the stop carries a front foot over the edge early
+  // enough, it steps down while still braking.
+  const auto behind_centre = model_at("stair", {pf.center_m.x, pf.center_m.y + 0.03}, -90);
   int stepped_off = 0, tripped_and_fell = 0;
-  for (double stop_at_m = 0.50; stop_at_m <= 0.56; stop_at_m += 0.0025) {
-    auto ms = model_at("stair", on_climb_axis(0.42), -90);
-    sim::SimState s = sim::init_state(ms, 5);
+  for (int k = 0; k <= 24; ++k) {
+    const double stop_y = feet_at_edge_y + 0.06 - 0.0025 * k;
+    sim::SimState s = sim::init_state(behind_centre, 5);
     bool tripped = false;
-    for (int k = 0; k < 5000 && 1.35 - s.pose.position_m.y < stop_at_m; ++k) {
-      if (k % 50 == 0) sim::send_command(ms, s, move(0.15));
-      sim::step(ms, s, sim::kStep_s);
+    for (int i = 0; i < 5000 && s.pose.position_m.y > stop_y; ++i) {
+      if (i % 50 == 0) sim::send_command(m, s, move(walk_mps));
+      sim::step(m, s, sim::kStep_s);
       tripped = tripped || stumbled(s);
     }
-    ASSERT_FALSE(tripped) << "a walk below the stumble speed tripped (stop at " << stop_at_m << " m)";
-    run_for(ms, s, 2.0, stop(), [&](const sim::SimState& x) { tripped = tripped || stumbled(x); });
-    const auto t = sim::truth(ms, s);
-    if (t.foot_level[kFR] < top || t.foot_level[kFL] < top) ++stepped_off;
+    ASSERT_FALSE(tripped) << "a walk below the stumble speed tripped (stop " << k << ")";
+    run_for(m, s, 2.0, stop(), [&](const sim::SimState& x) { tripped = tripped || stumbled(x); });
+    if (front_off(s)) ++stepped_off;
     if (tripped && s.fallen) ++tripped_and_fell;
   }
   EXPECT_GT(stepped_off, 0);
   EXPECT_GT(tripped_and_fell, 0);
-  std::printf("stopped from 0.15 m/s at 25 positions: %d stepped off the far edge, %d tripped and fell\n",
-              stepped_off, tripped_and_fell);
+  EXPECT_LT(tripped_and_fell, 25);  // not every stop: the late ones have finished braking
   {
     sim::SimState s = sim::init_state(m, 5);
     bool tripped = false;
-    run_for(m, s, 3.0, move(0.10), [&](const sim::SimState& x) { tripped = tripped || stumbled(x); });
-    const auto t = sim::truth(m, s);
-    ASSERT_TRUE(t.foot_level[kFR] < top || t.foot_level[kFL] < top) << "never reached the far edge";
+    run_for(m, s, 3.0, move(m.robot.attitude.stumble_speed_mps * 0.6),
+            [&](const sim::SimState& x) { tripped = tripped || stumbled(x); });
+    ASSERT_TRUE(front_off(s)) << "never reached the far edge";
     EXPECT_FALSE(tripped);
     EXPECT_FALSE(s.fallen);
   }
+}
+
+// The lift's build-up needs walking without a stop: a stop resets it (each cadence burst starts from
+// rest), a longer walk reaches the full build time.
+TEST(SimPhysics, ClimbMomentumBuildsOnlyWhileWalkingAndAStopResetsIt) {
+  const auto m = model("stair");
+  sim::SimState s = sim::init_state(m, 8);
+  run_for(m, s, 1.0, move(0.3));
+  EXPECT_GT(s.walking_for_s, 0.5);
+  run_for(m, s, 2.0, stop());
+  EXPECT_EQ(s.walking_for_s, 0.0);
+  run_for(m, s, 4.5, move(0.3));
+  EXPECT_GE(s.walking_for_s, m.robot.gait.climb_momentum_build_s);
 }
 
 // The climb's lift builds with walking time (robot.json gait.climb_momentum_build_s): at the same

@@ -92,36 +92,52 @@ StairTraceLabel stair_trace_label(const std::vector<TelemetrySample>& tel, const
 std::optional<std::string> stair_truth_outcome(const std::vector<TelemetrySample>& tel,
                                                const std::vector<TruthSample>& truth) {
   const std::size_t n = std::min(tel.size(), truth.size());
-  bool seen = false, overshoot = false, fell = false;
+  bool seen = false, fell = false;
   int top = -1;
   for (std::size_t i = 0; i < n; ++i)
     top = std::max<int>(top, *std::max_element(truth[i].foot_level.begin(), truth[i].foot_level.end()));
   double hold_end_on_top = -1;  // 1 on top, 0 not, -1 unknown
   bool summit = true;
-  bool front_on_top = false;  // both front feet have stood on the top level
+  bool front_on_top = false;     // both front feet have stood on the top level
+  bool stepped_off = false;      // a front foot went down the far side before the summit turn
+  bool rested_off = false;       // ... and was still there when the hold ended or the turn began
+  bool fell_off = false;         // the robot fell after a front foot stepped off
+  bool prev_off = false;         // a front foot was down the far side at the previous sample
   for (std::size_t i = 0; i < n; ++i) {
     const auto& s = tel[i];
     const auto& g = truth[i];
     if (in_stair(s)) seen = true;
     if (!seen) continue;
     const StairPhase ph = phase(s);
+    const bool summit_before = summit;
     if (in_stair(s) && (ph == StairPhase::SUMMIT_TURN || ph == StairPhase::DOWN || ph == StairPhase::EXIT))
       summit = false;
+    if (summit_before && !summit && prev_off) rested_off = true;  // turning with a foot off the edge
     // Before the summit turn a front foot below the top is still climbing, unless the front feet are
     // past the top's far edge, or both have stood on the top and their row is within a tread of the
-    // far edge: then one stepped off it (a trip there lands one foot on the level below and tips the
-    // body over it). A foot that slips back off the near edge while climbing is not an overshoot.
+    // far edge: then one stepped off it. A foot that slips back off the near edge while climbing is
+    // not an overshoot. Neither is a foot that dips over the far edge as the robot stops and is set
+    // back on the top by the stance's squaring step: the arrival still ends in a stable four-foot
+    // stance on the top (Section 5.4). It is one if the robot falls or comes to rest with it there.
     constexpr float kFarEdgeTread_m = 0.10f;  // the stepped platform's tread (course.json: 10 cm)
     const bool front_below = g.foot_level[kFR] < top || g.foot_level[kFL] < top;
-    if (summit && front_below && (g.far_edge_m < 0.0f || (front_on_top && g.far_edge_m < kFarEdgeTread_m)))
-      overshoot = true;
+    const bool off = summit && front_below && (g.far_edge_m < 0.0f || (front_on_top && g.far_edge_m < kFarEdgeTread_m));
+    if (off) stepped_off = true;
     if (summit && g.foot_level[kFR] == top && g.foot_level[kFL] == top) front_on_top = true;
-    if (g.fall) fell = true;
+    if (g.fall) {
+      if (!fell && summit && stepped_off) fell_off = true;  // a later fall (turning, descending) is a fall
+      fell = true;
+    }
     // The arrival hold ends when SUMMIT_STOP is left; the robot stands still then.
     if (hold_end_on_top < 0 && i > 0 && in_stair(tel[i - 1]) &&
-        phase(tel[i - 1]) == StairPhase::SUMMIT_STOP && !(in_stair(s) && ph == StairPhase::SUMMIT_STOP))
+        phase(tel[i - 1]) == StairPhase::SUMMIT_STOP && !(in_stair(s) && ph == StairPhase::SUMMIT_STOP)) {
       hold_end_on_top = truth[i - 1].on_top ? 1 : 0;
+      if (prev_off) rested_off = true;
+    }
+    prev_off = off;
   }
+  if (summit && prev_off) rested_off = true;  // the trial ended standing over the edge
+  const bool overshoot = fell_off || rested_off;
   if (!seen) return std::nullopt;
   if (overshoot) return std::string("overshoot");
   if (fell) return std::string("fall");
