@@ -1,6 +1,7 @@
 # shared/: code both the agent and the console use. Depends on nothing else in the project.
 add_library(s2d_shared STATIC
   core/json_reader.cpp
+  core/param_table.cpp
   math/geometry.cpp
   course/course.cpp
   trace/trace.cpp

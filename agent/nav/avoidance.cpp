@@ -114,10 +114,6 @@ AvoidanceOutput avoidance_step(const AvoidanceParams& p, const ReacquireParams& 
 
 namespace {
 
-// Heading change per metre of lateral offset when steering back onto the line by odometry (at 0.1 m
-// off it the robot heads ~11 deg towards it).
-constexpr double kSearchGain_per_m = 2.0;
-
 double hold(const AvoidanceParams& a, double target, double yaw, double limit) {
   return std::clamp(a.heading_gain_rps_per_rad * wrap_angle(target - yaw), -limit, limit);
 }
@@ -216,7 +212,7 @@ ReacquireOutput reacquire_step(const AvoidanceParams& a, const ReacquireParams& 
       if (s.planned) {
         // Steer onto the line by odometry (the camera usually confirms it within two frames).
         const double target =
-            wrap_angle(s.plan.start_yaw_rad - side * std::atan(kSearchGain_per_m * lateral));
+            wrap_angle(s.plan.start_yaw_rad - side * std::atan(p.search_gain_rad_per_m * lateral));
         out.command = {SportCommandKind::move, v, 0.0, hold(a, target, yaw, limit)};
       } else {
         out.command = {SportCommandKind::move, v, 0.0, 0.0};

@@ -38,12 +38,6 @@ bool yaw_closed(double remaining_rad, double rate_rps, double lead_s, double per
 namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
-constexpr double kHeadingGain = 1.5;         // rad/s of yaw per rad of heading error while walking
-constexpr double kCentringGain = 1.2;        // rad/s of yaw per m of left-right range difference
-constexpr double kWalkYawLimit = 0.6;        // rad/s
-constexpr double kStandYawLimit = 0.04;      // rad/s: below the turn-in-place gait switch while positioning
-constexpr double kStrafeGain = 2.0;          // m/s of strafe per m of outer-range error
-constexpr double kLateralTolerance = 0.006;  // m: at the outer-range set-point (range noise ~4 mm)
 
 void enter(CorridorState& s, CorridorPhase next, const NavInputs& in, CorridorOutput& out,
            const std::string& why) {
@@ -55,17 +49,17 @@ void enter(CorridorState& s, CorridorPhase next, const NavInputs& in, CorridorOu
   s.phase_odom_y_m = in.sensors->odom_position_m[1];
 }
 
-double hold(double heading_sp_rad, const NavInputs& in, double limit) {
-  return std::clamp(kHeadingGain * (heading_sp_rad - imu_yaw_rad(in)), -limit, limit);
+double hold(const CorridorParams& p, double heading_sp_rad, const NavInputs& in, double limit) {
+  return std::clamp(p.heading_gain_rps_per_rad * (heading_sp_rad - imu_yaw_rad(in)), -limit, limit);
 }
 
 // Walking a leg: hold the heading set-point, steer away from the nearer wall.
-SportCommand walk(double speed_mps, const CorridorState& s, const NavInputs& in) {
+SportCommand walk(const CorridorParams& p, double speed_mps, const CorridorState& s, const NavInputs& in) {
   const auto& r = *in.sensors;
-  double vyaw = kHeadingGain * (s.heading_sp_rad - imu_yaw_rad(in));
-  if (r.range_left_m < 0.5 && r.range_right_m < 0.5)
-    vyaw += kCentringGain * (r.range_left_m - r.range_right_m);
-  return {SportCommandKind::move, speed_mps, 0.0, std::clamp(vyaw, -kWalkYawLimit, kWalkYawLimit)};
+  double vyaw = p.heading_gain_rps_per_rad * (s.heading_sp_rad - imu_yaw_rad(in));
+  if (r.range_left_m < p.centring_range_m && r.range_right_m < p.centring_range_m)
+    vyaw += p.centring_gain_rps_per_m * (r.range_left_m - r.range_right_m);
+  return {SportCommandKind::move, speed_mps, 0.0, std::clamp(vyaw, -p.walk_yaw_limit_rps, p.walk_yaw_limit_rps)};
 }
 
 // The side the corner's opening shows on: one lateral beam past the threshold, the other on a wall.
@@ -94,19 +88,19 @@ void approach(const CorridorParams& p, double threshold_m, CorridorState& s, con
   const auto& r = *in.sensors;
   if (s.turn_sign == 0) s.turn_sign = opening_side(r, threshold_m);
   const bool slow = r.range_front_m < p.corner_slow_m;
-  out.command = walk(slow ? p.corner_speed_mps : p.approach_speed_mps, s, in);
+  out.command = walk(p, slow ? p.corner_speed_mps : p.approach_speed_mps, s, in);
   double lateral_error = 0.0;  // m to shift towards the inside of the corner
   if (s.turn_sign != 0) {
     // The opening has shown: one beam looks into it, so stop steering on the ranges and hold the
     // heading. The split turn also stands off the outer wall: the stop position of its 45 deg poses
     // that the feasibility sweep optimizes (Section 4.3). The in-place baseline turns on the leg's
     // line, where it walked.
-    out.command.vyaw_rps = hold(s.heading_sp_rad, in, kWalkYawLimit);
+    out.command.vyaw_rps = hold(p, s.heading_sp_rad, in, p.walk_yaw_limit_rps);
     if (p.maneuver == CorridorManeuver::split) {
       const double outer = s.turn_sign < 0 ? r.range_left_m : r.range_right_m;
       lateral_error = p.corner_outer_range_m - outer;
-      const double vy = std::clamp(kStrafeGain * lateral_error, -p.strafe_speed_mps, p.strafe_speed_mps);
-      out.command.vy_mps = std::abs(lateral_error) > kLateralTolerance ? s.turn_sign * vy : 0.0;
+      const double vy = std::clamp(p.strafe_gain_mps_per_m * lateral_error, -p.strafe_speed_mps, p.strafe_speed_mps);
+      out.command.vy_mps = std::abs(lateral_error) > p.lateral_tolerance_m ? s.turn_sign * vy : 0.0;
     }
   }
   if (!s.at_corner && r.range_front_m < p.corner_trigger_m) {
@@ -123,11 +117,11 @@ void approach(const CorridorParams& p, double threshold_m, CorridorState& s, con
   // Standing for the turn: no forward motion, the lateral shift finishing, the heading held gently
   // (a larger yaw command at a standstill would switch the gait to turn-in-place).
   out.command.vx_mps = 0.0;
-  out.command.vyaw_rps = hold(s.heading_sp_rad, in, kStandYawLimit);
+  out.command.vyaw_rps = hold(p, s.heading_sp_rad, in, p.stand_yaw_limit_rps);
   if (out.command.vy_mps == 0.0 && std::abs(out.command.vyaw_rps) < 1e-3)
     out.command = {SportCommandKind::stop_move, 0, 0, 0};
   const bool placed =
-      std::abs(lateral_error) <= kLateralTolerance || in.t_s - s.corner_t_s > 4.0 * p.corner_settle_s + 2.0;
+      std::abs(lateral_error) <= p.lateral_tolerance_m || in.t_s - s.corner_t_s > 4.0 * p.corner_settle_s + 2.0;
   if (!placed || in.t_s - s.corner_t_s < p.corner_settle_s) return;
   const auto next = p.maneuver == CorridorManeuver::split ? CorridorPhase::YAW1 : CorridorPhase::INPLACE_YAW;
   enter(s, next, in, out,
@@ -174,7 +168,7 @@ CorridorOutput corridor_step(const CorridorParams& p, double corridor_threshold_
     case CorridorPhase::PUSH:
       // Along the heading the first yaw aimed at: the residual turn after its closure is taken out.
       out.command = {SportCommandKind::move, p.push_speed_mps, 0.0,
-                     hold(s.entry_yaw_rad + s.turn_sign * first, in, kWalkYawLimit)};
+                     hold(p, s.entry_yaw_rad + s.turn_sign * first, in, p.walk_yaw_limit_rps)};
       if (pushed >= p.push_m) enter(s, CorridorPhase::YAW2, in, out, fmt::format("pushed {:.3f} m", pushed));
       break;
     case CorridorPhase::YAW2:
@@ -197,7 +191,7 @@ CorridorOutput corridor_step(const CorridorParams& p, double corridor_threshold_
       }
       break;
     case CorridorPhase::EXIT_WALK: {
-      out.command = walk(p.approach_speed_mps, s, in);
+      out.command = walk(p, p.approach_speed_mps, s, in);
       if (in.fresh_ranges) {
         // Right after the turn one beam still looks down the leg just left; the exit is the
         // signature disappearing after it has been seen again in the new leg.

@@ -60,10 +60,11 @@ void attitude_update(const SimModel& m, SimState& s, double dt) {
   const double omega = 2.0 * kPi * a.natural_frequency_hz;
   if (s.fallen) {
     // Tumbling: the body keeps rotating towards lying on the lower terrain.
-    const double target = s.fall_direction == 1 ? deg_to_rad(70) : s.fall_direction == -1 ? deg_to_rad(-70) : s.pitch_rad;
-    second_order(s.pitch_rad, s.pitch_rate_rps, target, omega * 0.5, 1.0, dt);
-    const double roll_target = s.fall_direction == 2 ? deg_to_rad(80) : s.fall_direction == -2 ? deg_to_rad(-80) : s.roll_rad;
-    second_order(s.roll_rad, s.roll_rate_rps, roll_target, omega * 0.5, 1.0, dt);
+    const double rest_pitch = deg_to_rad(a.fallen_pitch_deg), rest_roll = deg_to_rad(a.fallen_roll_deg);
+    const double target = s.fall_direction == 1 ? rest_pitch : s.fall_direction == -1 ? -rest_pitch : s.pitch_rad;
+    second_order(s.pitch_rad, s.pitch_rate_rps, target, omega * a.fall_frequency_fraction, a.fall_damping_ratio, dt);
+    const double roll_target = s.fall_direction == 2 ? rest_roll : s.fall_direction == -2 ? -rest_roll : s.roll_rad;
+    second_order(s.roll_rad, s.roll_rate_rps, roll_target, omega * a.fall_frequency_fraction, a.fall_damping_ratio, dt);
     return;
   }
   double pitch_target = a.levelling_factor * s.plane_pitch_rad - deg_to_rad(a.accel_pitch_deg_per_mps2) * s.ax_mps2;
@@ -79,7 +80,7 @@ void attitude_update(const SimModel& m, SimState& s, double dt) {
   const double tip = deg_to_rad(a.tip_pitch_deg);
   std::int8_t dir = 0;
   if (s.pitch_rad > tip) dir = 1;
-  else if (s.pitch_rad < -1.6 * tip) dir = -1;
+  else if (s.pitch_rad < -a.tip_nose_up_factor * tip) dir = -1;
   else if (s.roll_rad > deg_to_rad(a.tip_roll_deg)) dir = 2;
   else if (s.roll_rad < -deg_to_rad(a.tip_roll_deg)) dir = -2;
   if (dir != 0) {

@@ -22,7 +22,7 @@ void base_update(const SimModel& m, SimState& s, double dt) {
   const GaitModel& g = m.robot.gait;
   if (s.mode == SportMode::fallen) {
     s.vx_mps = s.vy_mps = s.vyaw_rps = s.ax_mps2 = s.ground_speed_mps = 0.0;
-    s.z_m = std::max(s.z_m - 0.8 * dt, 0.12);  // collapses onto the terrain
+    s.z_m = std::max(s.z_m - m.robot.body.fall_collapse_speed_mps * dt, m.robot.body.fallen_height_m);
     return;
   }
   const bool walking = s.mode == SportMode::locomotion && s.t_s >= s.gait_pause_until_s;
@@ -39,7 +39,7 @@ void base_update(const SimModel& m, SimState& s, double dt) {
   double mean_h = 0.0;
   for (const auto& f : s.feet) mean_h += f.height_m;
   mean_h /= 4.0;
-  const double stand = s.mode == SportMode::damping ? 0.10 : m.robot.body.standing_height_m;
+  const double stand = s.mode == SportMode::damping ? m.robot.body.damping_height_m : m.robot.body.standing_height_m;
   const double z_target = stand + mean_h;
   // Walking momentum carries the body up a riser; from a standstill the legs lift it slowly. The
   // lift grows with the walk's kinetic energy (the trot's forward speed before stalls, squared) and
@@ -53,7 +53,8 @@ void base_update(const SimModel& m, SimState& s, double dt) {
   const double momentum = speed_ratio * speed_ratio * std::min(1.0, s.walking_for_s / g.climb_momentum_build_s);
   const double climb_rate =
       g.climb_rate_mps * (g.climb_rate_at_rest_fraction + (1.0 - g.climb_rate_at_rest_fraction) * momentum);
-  const double dz = std::clamp((z_target - s.z_m) * std::min(1.0, dt / 0.08), -0.6 * dt, climb_rate * dt);
+  const double dz = std::clamp((z_target - s.z_m) * std::min(1.0, dt / g.height_time_constant_s),
+                               -g.max_descent_rate_mps * dt, climb_rate * dt);
   s.z_m += dz;
   const double deficit = z_target - s.z_m;
   const double lift = deficit > 0 ? 1.0 - deficit / g.height_deficit_stall_m : 1.0;

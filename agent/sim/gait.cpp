@@ -65,9 +65,10 @@ void touchdown(const SimModel& m, SimState& s, int i, bool squaring) {
                               : Vec2{s.ground_speed_mps * stance_s / 2, s.vy_mps * s.stall_fraction * stance_s / 2};
   Vec2 target = body_to_world(s.pose, n + ahead);
   FootState& f = s.feet[i];
+  const double zone = rm.gait.stairs_zone_m;
   const bool near_stairs = m.course.platform && (terrain_at(m, target).level >= 0 ||
-                                                 m.course.platform->level_at(target + Vec2{0.1, 0.1}) >= 0 ||
-                                                 m.course.platform->level_at(target - Vec2{0.1, 0.1}) >= 0);
+                                                 m.course.platform->level_at(target + Vec2{zone, zone}) >= 0 ||
+                                                 m.course.platform->level_at(target - Vec2{zone, zone}) >= 0);
   const double sigma = near_stairs ? rm.gait.edge_slip_sigma_m : rm.gait.touchdown_sigma_m;
   target = target + Vec2{s.rng_gait.normal(sigma), s.rng_gait.normal(sigma)};
   target = resolve_touchdown(m, f.position_m, f.liftoff_height_m, target);
@@ -77,7 +78,7 @@ void touchdown(const SimModel& m, SimState& s, int i, bool squaring) {
   if ((i == kFR || i == kFL) && drop > rm.attitude.blind_drop_tolerance_m && !s.fallen &&
       (s.ground_speed_mps > rm.attitude.stumble_speed_mps ||
        (s.vx_mps > 0.0 && -s.ax_mps2 > rm.attitude.stumble_braking_mps2)) &&
-      s.pitch_rad > deg_to_rad(-5.0)) {
+      s.pitch_rad > deg_to_rad(-rm.attitude.stumble_max_nose_up_deg)) {
     // A blind step down at walking speed, or while braking (the brake dives the nose onto the front
     // legs and the one that finds no ground cannot hold the dive): the trot trips and the body pitches
     // into the step. The deliberate descent walks down at a slow constant speed and does not.
@@ -86,7 +87,7 @@ void touchdown(const SimModel& m, SimState& s, int i, bool squaring) {
                                               std::to_string(drop) + " m at " + std::to_string(s.ground_speed_mps) +
                                               " m/s, braking " + std::to_string(std::max(0.0, -s.ax_mps2)) + " m/s^2"});
   }
-  if (drop < -0.05) {
+  if (drop < -rm.gait.step_up_min_m) {
     ++s.step_ups;
     // Each step up a riser slips a little; the odometry keeps the error (Section 4.5: +-0.1 m).
     const double slip = s.odom_stair_slip_m + s.rng_odom.normal(rm.odometry.stair_slip_m_per_step / 3.0);

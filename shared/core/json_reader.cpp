@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -27,6 +28,22 @@ std::string line_col(const std::string& text, std::size_t byte) {
 }
 
 std::string kind_of(const nlohmann::json& v) { return v.type_name(); }
+
+// Levenshtein distance, for naming the field a misspelt key was probably meant to be.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
 
 }  // namespace
 
@@ -185,7 +202,18 @@ std::vector<std::string> JsonObject::strings(std::string_view key) const {
 void JsonObject::only_keys(const std::set<std::string>& known) const {
   for (auto it = j_->begin(); it != j_->end(); ++it) {
     if (it.key().rfind("_", 0) == 0) continue;  // "_why", "_fit" etc. are documentation
-    if (!known.count(it.key())) fail(it.key(), "unknown field (misspelt?)");
+    if (known.count(it.key())) continue;
+    std::string nearest;
+    std::size_t best = it.key().size() / 3 + 2;  // this far or farther is not a misspelling
+    for (const auto& k : known) {
+      const std::size_t d = edit_distance(it.key(), k);
+      if (d < best) {
+        best = d;
+        nearest = k;
+      }
+    }
+    fail(it.key(), nearest.empty() ? "unknown field (misspelt?)"
+                                   : fmt::format("unknown field (misspelt? the nearest known field is '{}')", nearest));
   }
 }
 

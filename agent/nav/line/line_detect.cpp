@@ -340,35 +340,4 @@ LineMeasurement detect_line(const cv::Mat& gray, const LinePipelineParams& param
   return detect_line(gray, params, ws);
 }
 
-LinePipelineParams parse_line_pipeline_params(const JsonObject& o) {
-  o.only_keys({"roi_top_fraction", "sample_rows", "lookahead_fraction", "dark_ratio", "min_contrast_gray",
-               "min_run_px", "max_run_fraction", "min_rows", "max_gap_rows", "tape_width_m",
-               "sideways_width_ratio", "min_corner_rows", "camera_height_m", "camera_ahead_m",
-               "camera_pitch_down_deg", "camera_hfov_deg"});
-  LinePipelineParams p;
-  p.roi_top_fraction = o.number("roi_top_fraction", 0.0, 0.95);
-  p.sample_rows = o.integer("sample_rows", 2, 4096);
-  p.lookahead_fraction = o.number("lookahead_fraction", 0.0, 1.0);
-  p.dark_ratio = o.number("dark_ratio", 0.05, 0.95);
-  p.min_contrast_gray = o.integer("min_contrast_gray", 1, 254);
-  p.min_run_px = o.integer("min_run_px", 1, 4096);
-  p.max_run_fraction = o.number("max_run_fraction", 0.01, 1.0);
-  p.min_rows = o.integer("min_rows", 2, 4096);
-  p.max_gap_rows = o.integer("max_gap_rows", 0, 4096);
-  p.tape_width_m = o.number("tape_width_m", 0.005, 1.0);
-  p.sideways_width_ratio = o.number("sideways_width_ratio", 1.2, 20.0);
-  p.min_corner_rows = o.integer("min_corner_rows", 1, 4096);
-  p.camera_height_m = o.number("camera_height_m", 0.05, 2.0);
-  p.camera_ahead_m = o.number("camera_ahead_m", -1.0, 1.0);
-  p.camera_pitch_down_deg = o.number("camera_pitch_down_deg", 1.0, 89.0);
-  p.camera_hfov_deg = o.number("camera_hfov_deg", 10.0, 170.0);
-  if (p.min_corner_rows > p.sample_rows)
-    o.fail("min_corner_rows", fmt::format("{} exceeds sample_rows ({}): no image could show a corner",
-                                          p.min_corner_rows, p.sample_rows));
-  if (p.min_rows > p.sample_rows)
-    o.fail("min_rows", fmt::format("{} exceeds sample_rows ({}): no image could give a valid line",
-                                   p.min_rows, p.sample_rows));
-  return p;
-}
-
 }  // namespace s2d

@@ -18,31 +18,14 @@
 #include <vector>
 
 #include "shared/core/json_reader.hpp"
+#include "shared/core/param_table.hpp"
+#include "agent/nav/line/line_param_table.hpp"
 
 namespace s2d {
 
 struct LinePipelineParams {
-  double roi_top_fraction = 0.5;    // ROI = rows [fraction * height, height): the lower half
-  int sample_rows = 24;             // rows scanned, evenly spaced over the ROI
-  double lookahead_fraction = 0.5;  // where the offset is read: 0 = ROI top row, 1 = ROI bottom row
-  double dark_ratio = 0.5;          // tape pixels are darker than this fraction of the ROI's median
-  int min_contrast_gray = 50;       // ... and at least this many grey levels below the median
-  int min_run_px = 4;               // narrower dark runs are noise
-  double max_run_fraction = 0.8;    // wider runs (fraction of the image width) are not tape (a corner's
-                                    // sideways run reaches ~0.6; a dark off-floor band spans the row)
-  int min_rows = 6;                 // sampled rows that must show the tape for a valid line
-  int max_gap_rows = 4;             // sampled rows without tape tolerated inside the band (the 3 cm gap
-                                    // covers up to 3 at the ROI's bottom); more ends the band
-  // Corners and the floor model (the camera's calibration as the line follower knows it: a level body
-  // at standing height; robot.json "camera" plus the body's standing height).
-  double tape_width_m = 0.10;           // the tape's width (Table 3)
-  double sideways_width_ratio = 2.0;    // a band row wider than this many tape widths (at its range) is
-                                        // the tape running across the view: a corner, not the line
-  int min_corner_rows = 2;              // sideways rows needed to report a corner
-  double camera_height_m = 0.37;        // optical centre above the floor, m
-  double camera_ahead_m = 0.30;         // optical centre ahead of the body origin, m
-  double camera_pitch_down_deg = 35.0;  // optical axis below the horizontal
-  double camera_hfov_deg = 70.0;        // horizontal field of view (square pixels)
+  // One member per row of the table, initialised to its declared default.
+  S2D_LINE_PIPELINE_PARAMS(S2D_PARAM_MEMBER)
 };
 
 // Why a measurement is not valid.

@@ -305,31 +305,4 @@ LineFollowOutput line_follow_step(const LineFollowParams& p, LineFollowState& s,
   return out;
 }
 
-LineFollowParams parse_line_follow_params(const JsonObject& o) {
-  o.only_keys({"forward_speed_mps", "kp_rps", "kd_rad", "k_slope_rps", "max_yaw_rate_rps",
-               "lost_line_timeout_s", "min_confidence", "dropout_yaw_gain_per_rad", "corner_angle_deg",
-               "corner_turn_in_m", "corner_speed_mps", "corner_yaw_rate_rps", "heading_gain_rps_per_rad",
-               "corner_done_deg", "corner_match_m", "corner_timeout_s"});
-  LineFollowParams p;
-  // Sport API: vx -2.5..3.8 m/s, vyaw +-4 rad/s. Following runs forward only.
-  p.forward_speed_mps = o.number("forward_speed_mps", 0.0, 3.8);
-  p.kp_rps = o.number("kp_rps", 0.0, 20.0);
-  p.kd_rad = o.number("kd_rad", 0.0, 20.0);
-  p.k_slope_rps = o.number("k_slope_rps", -20.0, 20.0);
-  p.max_yaw_rate_rps = o.number("max_yaw_rate_rps", 0.01, 4.0);
-  p.lost_line_timeout_s = o.number("lost_line_timeout_s", 0.0, 60.0);
-  p.min_confidence = o.number("min_confidence", 0.0, 1.0);
-  p.dropout_yaw_gain_per_rad = o.number("dropout_yaw_gain_per_rad", 0.0, 20.0);
-  p.corner_angle_deg = o.number("corner_angle_deg", 10.0, 180.0);
-  p.corner_turn_in_m = o.number("corner_turn_in_m", -0.5, 0.5);
-  // At least the paper's 0.02 m/s: slower, the Go2 switches to its turn-in-place gait (Section 4.3).
-  p.corner_speed_mps = o.number("corner_speed_mps", 0.02, 3.8);
-  p.corner_yaw_rate_rps = o.number("corner_yaw_rate_rps", 0.1, 4.0);
-  p.heading_gain_rps_per_rad = o.number("heading_gain_rps_per_rad", 0.1, 50.0);
-  p.corner_done_deg = o.number("corner_done_deg", 0.1, 45.0);
-  p.corner_match_m = o.number("corner_match_m", 0.01, 2.0);
-  p.corner_timeout_s = o.number("corner_timeout_s", 0.5, 60.0);
-  return p;
-}
-
 }  // namespace s2d

@@ -28,34 +28,15 @@
 #include <vector>
 
 #include "agent/nav/line/line_detect.hpp"
+#include "agent/nav/line/line_param_table.hpp"
 #include "shared/core/json_reader.hpp"
 #include "shared/trace/trace.hpp"
 
 namespace s2d {
 
 struct LineFollowParams {
-  double forward_speed_mps = 0.55;   // vx while following (constant; trot gait)
-  double kp_rps = 1.2;               // yaw rate per unit of normalised offset, rad/s
-  double kd_rad = 0.1;               // yaw rate per unit of offset rate (1/s), i.e. rad per unit offset;
-                                     // the rate comes from consecutive valid frames
-  double k_slope_rps = 0.0;          // yaw rate per unit of image slope (px/px), rad/s (see above)
-  double max_yaw_rate_rps = 1.5;     // |vyaw| limit
-  double lost_line_timeout_s = 1.0;  // dropouts longer than this stop the robot and report the loss
-  double min_confidence = 0.2;       // valid measurements below this confidence count as no line
-  double dropout_yaw_gain_per_rad = 1.43;  // normalised offset shift per rad of the robot's own yaw
-                                           // during a dropout: 1 / tan(hfov / 2) (70 deg -> 1.43);
-                                           // 0 holds the last offset unchanged
-  // Corners.
-  double corner_angle_deg = 90.0;         // heading change of a corner (the course's are nominally 90)
-  double corner_turn_in_m = 0.17;         // the turn starts this far before the corner (the robot's
-                                          // deceleration and yaw build-up carry it on to the corner)
-  double corner_speed_mps = 0.05;         // vx during the turn
-  double corner_yaw_rate_rps = 2.0;       // |vyaw| limit during the turn
-  double heading_gain_rps_per_rad = 4.0;  // yaw rate per rad of IMU heading error (turn, blind approach)
-  double corner_done_deg = 5.0;           // the turn ends within this of its target heading
-  double corner_match_m = 0.25;           // a corner seen again within this of where it was predicted is
-                                          // the same corner; farther, another tape (ignored)
-  double corner_timeout_s = 5.0;          // a corner not taken within this (approach + turn) is a loss
+  // One member per row of the table, initialised to its declared default.
+  S2D_LINE_FOLLOW_PARAMS(S2D_PARAM_MEMBER)
 };
 
 enum class LineFollowMode : std::uint8_t {

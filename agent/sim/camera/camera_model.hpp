@@ -1,24 +1,18 @@
-// The simulated Go2's front camera as an immutable description (issue 2, section 3.6): a pinhole at the
+// The simulated Go2's front camera as an immutable description: a pinhole at the
 // robot's front, tilted down toward the floor, with its photometric imperfections. Loaded once from the
 // "camera" object of assets/robot.json and validated; the renderer and the geometry read it.
 #pragma once
 #include <array>
 
+#include "agent/sim/camera/camera_param_table.hpp"
 #include "shared/core/json_reader.hpp"
+#include "shared/core/param_table.hpp"
 
 namespace s2d {
 
 struct CameraModel {
-  int width_px = 640;      // image columns
-  int height_px = 480;     // image rows
-  double rate_hz = 15.0;   // frame rate; frames are rendered at multiples of 1/rate
-  double hfov_deg = 70.0;  // horizontal field of view (square pixels: vfov follows)
-  std::array<double, 3> position_m{0.30, 0.0,
-                                   0.05};  // optical centre in the body frame (x fwd, y left, z up)
-  double pitch_down_deg = 35.0;            // optical axis below the body's x axis
-  double noise_sigma_gray = 2.0;           // additive sensor noise, grey levels (1 sigma)
-  double exposure_jitter = 0.10;           // per-frame gain varies uniformly in [1 - j, 1 + j]
-  double vignetting = 0.10;                // relative darkening at the image corners (0 = none)
+  // One member per row of camera_param_table.hpp, initialised to its declared default.
+  S2D_CAMERA_PARAMS(S2D_PARAM_MEMBER)
 
   // Pinhole intrinsics derived from the fields above (pixel centres at integer coordinates).
   double fx_px() const;
