@@ -154,10 +154,7 @@ NavParams load_nav_params(const std::string& path, const std::vector<std::string
     const nlohmann::json patch = setting_patch(kv);
     const std::string section = patch.begin().key();
     if (!doc.contains(section)) throw ConfigError(fmt::format("--set {}: unknown section '{}'", kv, section));
-    const std::string field = patch.begin()->begin().key();
-    if (!doc[section].contains(field))
-      throw ConfigError(fmt::format("--set {}: unknown field '{}' in section '{}'", kv, field, section));
-    doc.merge_patch(patch);
+    doc.merge_patch(patch);  // an undeclared field is refused by the section's reader, with the nearest name
     p = parse_all(doc, "--set " + kv);
   }
   return p;

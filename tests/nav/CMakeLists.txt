@@ -7,3 +7,7 @@ if(S2D_BUILD_BENCHMARKS)
 endif()
 s2d_add_test(test_corridor_trial SOURCES test_corridor_trial.cpp LIBS s2d_loop)
 s2d_add_test(test_corridor_metrics SOURCES test_corridor_metrics.cpp LIBS s2d_labels)
+# `s2d params --list` run as a user runs it.
+s2d_add_test(test_params_cli SOURCES test_params_cli.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_params_cli PRIVATE S2D_CLI="$<TARGET_FILE:s2d>")
+add_dependencies(test_params_cli s2d)

@@ -129,7 +129,10 @@ TEST(Params, SetOverridesAreAppliedAndValidated) {
   EXPECT_NE(error_of({}, {"stair.climb_speed_mps=5"}).find("outside the allowed range"), std::string::npos);
   EXPECT_NE(error_of({}, {"stair.cadence=sometimes"}).find("'sometimes' is not one of: settle, continuous"),
             std::string::npos);
-  EXPECT_NE(error_of({}, {"stair.margin=16"}).find("unknown field 'margin' in section 'stair'"), std::string::npos);
+  EXPECT_NE(error_of({}, {"stair.margin=16"}).find("--set stair.margin=16: stair.margin: unknown field"),
+            std::string::npos);
+  EXPECT_NE(error_of({}, {"stair.settle_dealy_s=1"}).find("the nearest known field is 'settle_delay_s'"),
+            std::string::npos);
   EXPECT_NE(error_of({}, {"rate=16"}).find("must be section.field"), std::string::npos);
   EXPECT_NE(error_of({}, {"stair.settle_delay_s=2.5"}).find("must be shorter than stop_s"), std::string::npos);
   EXPECT_NE(error_of({}, {"stair.pitch_filter_weight=0"}).find("stair.pitch_filter_weight: value 0 is outside"),
