@@ -19,8 +19,8 @@
 #include "console/campaign/h3.hpp"
 #include "console/campaign/study.hpp"
 #include "console/campaign/trial_labels.hpp"
-#include "db/recorder.hpp"
-#include "db/trial_store.hpp"
+#include "db/recording/recorder.hpp"
+#include "db/store/trial_store.hpp"
 #include "shared/core/error.hpp"
 #include "shared/course/course.hpp"
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "console/campaign/campaign_cells.hpp"
-#include "db/records.hpp"
+#include "db/store/records.hpp"
 
 namespace s2d::campaign {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "db/wall_clock.hpp"
+#include "db/store/wall_clock.hpp"
 
 namespace s2d::campaign {
 namespace {

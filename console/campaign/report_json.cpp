@@ -1,7 +1,7 @@
 #include <cmath>
 
 #include "console/campaign/report_output.hpp"
-#include "db/wall_clock.hpp"
+#include "db/store/wall_clock.hpp"
 #include "shared/analysis/stats/ablation_json.hpp"
 
 namespace s2d::campaign {

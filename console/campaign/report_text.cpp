@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "console/campaign/report_output.hpp"
-#include "db/wall_clock.hpp"
+#include "db/store/wall_clock.hpp"
 
 namespace s2d::campaign {
 namespace {

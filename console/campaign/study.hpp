@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "console/campaign/campaign_cells.hpp"
-#include "db/records.hpp"
-#include "db/trial_store.hpp"
+#include "db/store/records.hpp"
+#include "db/store/trial_store.hpp"
 
 namespace s2d::campaign {
 

@@ -11,7 +11,7 @@
 #include "console/campaign/campaign_cells.hpp"
 #include "console/campaign/campaign_runner.hpp"
 #include "console/cli/cli_util.hpp"
-#include "db/wall_clock.hpp"
+#include "db/store/wall_clock.hpp"
 
 namespace s2d::cli {
 namespace {

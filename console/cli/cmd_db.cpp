@@ -9,12 +9,12 @@
 #include <nlohmann/json.hpp>
 
 #include "console/cli/command_registry.hpp"
-#include "db/check.hpp"
-#include "db/export.hpp"
-#include "db/import.hpp"
-#include "db/store_error.hpp"
-#include "db/trial_store.hpp"
-#include "db/wall_clock.hpp"
+#include "db/interchange/export.hpp"
+#include "db/interchange/import.hpp"
+#include "db/schema/check.hpp"
+#include "db/store/store_error.hpp"
+#include "db/store/trial_store.hpp"
+#include "db/store/wall_clock.hpp"
 #include "shared/core/json_reader.hpp"
 
 namespace s2d::cli {

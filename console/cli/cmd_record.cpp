@@ -9,7 +9,7 @@
 #include "console/cli/cli_util.hpp"
 #include "console/dds/dds_recorder.hpp"
 #include "console/dds/stop_signal.hpp"
-#include "db/trial_store.hpp"
+#include "db/store/trial_store.hpp"
 #include "shared/dds/dds.hpp"
 #include "shared/dds/keep_awake.hpp"
 

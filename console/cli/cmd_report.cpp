@@ -7,7 +7,7 @@
 #include "console/campaign/report.hpp"
 #include "console/campaign/report_output.hpp"
 #include "console/cli/cli_util.hpp"
-#include "db/trial_store.hpp"
+#include "db/store/trial_store.hpp"
 
 namespace s2d::cli {
 namespace {

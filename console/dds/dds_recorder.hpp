@@ -32,8 +32,8 @@
 #include <vector>
 
 #include "console/dds/latency_histogram.hpp"
-#include "db/recorder.hpp"
-#include "db/records.hpp"
+#include "db/recording/recorder.hpp"
+#include "db/store/records.hpp"
 
 namespace s2d::dds {
 class Participant;

@@ -16,7 +16,7 @@
 
 #include "console/dds/dds_recorder.hpp"
 #include "console/dds/truth_clock.hpp"
-#include "db/recorder.hpp"
+#include "db/recording/recorder.hpp"
 #include "s2d.h"
 #include "shared/msg/s2d_convert.hpp"
 #include "shared/trace/trace.hpp"

@@ -13,7 +13,7 @@
 #include "console/campaign/campaign_runner.hpp"
 #include "console/campaign/report.hpp"
 #include "console/campaign/report_output.hpp"
-#include "db/trial_store.hpp"
+#include "db/store/trial_store.hpp"
 #include "shared/analysis/labels/stair_labels.hpp"
 #include "shared/core/error.hpp"
 

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "campaign_test_support.hpp"
-#include "db/trial_store.hpp"
+#include "db/store/trial_store.hpp"
 
 namespace s2d::campaign {
 namespace {

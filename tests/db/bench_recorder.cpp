@@ -15,11 +15,11 @@
 #include <thread>
 #include <vector>
 
-#include "db/recorder.hpp"
-#include "db/sample_rows.hpp"
-#include "db/store_impl.hpp"
-#include "db/trial_rows.hpp"
-#include "db/trial_store.hpp"
+#include "db/recording/recorder.hpp"
+#include "db/store/sample_rows.hpp"
+#include "db/store/store_impl.hpp"
+#include "db/store/trial_rows.hpp"
+#include "db/store/trial_store.hpp"
 
 namespace {
 

@@ -15,7 +15,7 @@
 #include <string>
 #include <thread>
 
-#include "db/recorder.hpp"
+#include "db/recording/recorder.hpp"
 #include "db_test_support.hpp"
 
 int main(int argc, char** argv) {

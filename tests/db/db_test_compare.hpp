@@ -2,7 +2,7 @@
 #pragma once
 #include <gtest/gtest.h>
 
-#include "db/trace_columns.hpp"
+#include "db/schema/trace_columns.hpp"
 
 namespace s2d::db::test {
 

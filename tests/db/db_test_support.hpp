@@ -13,9 +13,9 @@
 
 #include <fmt/format.h>
 
-#include "db/records.hpp"
-#include "db/sha256.hpp"
-#include "db/store_error.hpp"
+#include "db/store/records.hpp"
+#include "db/store/sha256.hpp"
+#include "db/store/store_error.hpp"
 #include "shared/trace/trace.hpp"
 
 namespace s2d::db::test {

@@ -5,11 +5,11 @@
 
 #include <fstream>
 
-#include "db/check.hpp"
-#include "db/export.hpp"
-#include "db/recorder.hpp"
-#include "db/sqlite_util.hpp"
-#include "db/trial_store.hpp"
+#include "db/interchange/export.hpp"
+#include "db/recording/recorder.hpp"
+#include "db/schema/check.hpp"
+#include "db/store/sqlite_util.hpp"
+#include "db/store/trial_store.hpp"
 #include "db_test_support.hpp"
 
 namespace s2d::db {

@@ -13,8 +13,8 @@
 #include <cstdio>
 #include <random>
 
-#include "db/check.hpp"
-#include "db/trial_store.hpp"
+#include "db/schema/check.hpp"
+#include "db/store/trial_store.hpp"
 #include "db_test_support.hpp"
 
 extern char** environ;

@@ -7,10 +7,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "db/recorder.hpp"
-#include "db/schema.hpp"
-#include "db/sqlite_util.hpp"
-#include "db/trial_store.hpp"
+#include "db/recording/recorder.hpp"
+#include "db/schema/schema.hpp"
+#include "db/store/sqlite_util.hpp"
+#include "db/store/trial_store.hpp"
 #include "db_test_support.hpp"
 
 namespace s2d::db {

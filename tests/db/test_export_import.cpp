@@ -9,12 +9,12 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "db/check.hpp"
-#include "db/export.hpp"
-#include "db/import.hpp"
-#include "db/recorder.hpp"
-#include "db/store_error.hpp"
-#include "db/trial_store.hpp"
+#include "db/interchange/export.hpp"
+#include "db/interchange/import.hpp"
+#include "db/recording/recorder.hpp"
+#include "db/schema/check.hpp"
+#include "db/store/store_error.hpp"
+#include "db/store/trial_store.hpp"
 #include "db_test_support.hpp"
 
 namespace s2d::db {

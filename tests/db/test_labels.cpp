@@ -3,9 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "db/recorder.hpp"
-#include "db/store_error.hpp"
-#include "db/trial_store.hpp"
+#include "db/recording/recorder.hpp"
+#include "db/store/store_error.hpp"
+#include "db/store/trial_store.hpp"
 #include "db_test_support.hpp"
 
 namespace s2d::db {

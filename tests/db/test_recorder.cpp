@@ -10,13 +10,13 @@
 #include <set>
 #include <thread>
 
-#include "db/recorder.hpp"
-#include "db/recorder_queues.hpp"
-#include "db/sample_rows.hpp"
-#include "db/store_error.hpp"
-#include "db/store_impl.hpp"
-#include "db/trial_rows.hpp"
-#include "db/trial_store.hpp"
+#include "db/recording/recorder.hpp"
+#include "db/recording/recorder_queues.hpp"
+#include "db/store/sample_rows.hpp"
+#include "db/store/store_error.hpp"
+#include "db/store/store_impl.hpp"
+#include "db/store/trial_rows.hpp"
+#include "db/store/trial_store.hpp"
 #include "db_test_support.hpp"
 
 namespace s2d::db {

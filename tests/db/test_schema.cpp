@@ -3,11 +3,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "db/check.hpp"
-#include "db/schema.hpp"
-#include "db/sqlite_util.hpp"
-#include "db/trace_columns.hpp"
-#include "db/trial_store.hpp"
+#include "db/schema/check.hpp"
+#include "db/schema/schema.hpp"
+#include "db/schema/trace_columns.hpp"
+#include "db/store/sqlite_util.hpp"
+#include "db/store/trial_store.hpp"
 #include "db_test_support.hpp"
 
 namespace s2d::db {

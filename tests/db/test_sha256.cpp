@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <random>
 
-#include "db/sha256.hpp"
+#include "db/store/sha256.hpp"
 #include "db_test_support.hpp"
 
 namespace s2d::db {

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "console/dds/dds_recorder.hpp"
-#include "db/check.hpp"
-#include "db/trial_store.hpp"
+#include "db/schema/check.hpp"
+#include "db/store/trial_store.hpp"
 #include "shared/analysis/labels/stair_labels.hpp"
 #include "shared/dds/dds.hpp"
 #include "tests/dds_record/child_process.hpp"

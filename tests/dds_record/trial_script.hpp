@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "db/records.hpp"
+#include "db/store/records.hpp"
 #include "shared/trace/sub_states.hpp"
 #include "shared/trace/trace.hpp"
 
