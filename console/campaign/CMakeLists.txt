@@ -1,4 +1,4 @@
-# s2d_campaign: campaigns of simulated trials into the trial store, and the report (issue 4 section 4).
+# s2d_campaign: campaigns of simulated trials into the trial store (the report is console/report).
 file(GLOB S2D_CAMPAIGN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 find_package(Threads REQUIRED)
 add_library(s2d_campaign STATIC ${S2D_CAMPAIGN_SOURCES})

@@ -4,8 +4,8 @@
 #include <memory>
 #include <optional>
 
-#include "console/campaign/report.hpp"
-#include "console/campaign/report_output.hpp"
+#include "console/report/report.hpp"
+#include "console/report/report_output.hpp"
 #include "console/cli/cli_util.hpp"
 #include "db/store/trial_store.hpp"
 

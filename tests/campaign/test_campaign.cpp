@@ -11,8 +11,8 @@
 
 #include "campaign_test_support.hpp"
 #include "console/campaign/campaign_runner.hpp"
-#include "console/campaign/report.hpp"
-#include "console/campaign/report_output.hpp"
+#include "console/report/report.hpp"
+#include "console/report/report_output.hpp"
 #include "db/store/trial_store.hpp"
 #include "shared/analysis/labels/stair_labels.hpp"
 #include "shared/core/error.hpp"

@@ -2,8 +2,8 @@
 #include <algorithm>
 #include <set>
 
-#include "console/campaign/report.hpp"
-#include "console/campaign/report_detail.hpp"
+#include "console/report/report.hpp"
+#include "console/report/report_detail.hpp"
 
 namespace s2d::campaign {
 namespace {

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "console/campaign/report.hpp"
+#include "console/report/report.hpp"
 
 namespace s2d::campaign {
 

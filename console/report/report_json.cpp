@@ -1,6 +1,6 @@
 #include <cmath>
 
-#include "console/campaign/report_output.hpp"
+#include "console/report/report_output.hpp"
 #include "db/store/wall_clock.hpp"
 #include "shared/analysis/stats/ablation_json.hpp"
 

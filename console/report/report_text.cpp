@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "console/campaign/report_output.hpp"
+#include "console/report/report_output.hpp"
 #include "db/store/wall_clock.hpp"
 
 namespace s2d::campaign {

@@ -1,6 +1,6 @@
 // Internal to the report: its parts, one function each.
 #pragma once
-#include "console/campaign/report.hpp"
+#include "console/report/report.hpp"
 
 namespace s2d::campaign::detail {
 

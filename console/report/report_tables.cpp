@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include "console/campaign/report.hpp"
-#include "console/campaign/report_detail.hpp"
+#include "console/report/report.hpp"
+#include "console/report/report_detail.hpp"
 #include "shared/analysis/labels/corridor_metrics.hpp"
 #include "shared/analysis/labels/line_metrics.hpp"
 
