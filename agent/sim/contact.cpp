@@ -120,34 +120,45 @@ double friction_at(const SimModel& m, const SimState& s, Vec2 point_body_m) {
   return s.feet[leg].in_stance ? cm.wall_friction : cm.swing_leg_friction;
 }
 
-}  // namespace
-
-void contact_update(const SimModel& m, SimState& s, double dt) {
-  if (m.course.walls.empty() && m.course.obstacles.empty()) return;
+// The course's walls and the obstacle's four sides, as edges the footprint can touch.
+std::vector<Edge> course_edges(const Course& course) {
   std::vector<Edge> edges;
-  edges.reserve(m.course.walls.size() + 4 * m.course.obstacles.size());
-  for (const auto& w : m.course.walls) edges.push_back({w.from_m, w.to_m, w.thickness_m / 2, &w.name});
-  for (const auto& o : m.course.obstacles) {
+  edges.reserve(course.walls.size() + 4 * course.obstacles.size());
+  for (const auto& w : course.walls) edges.push_back({w.from_m, w.to_m, w.thickness_m / 2, &w.name});
+  for (const auto& o : course.obstacles) {
     const auto c = OrientedRect{o.center_m, o.yaw_rad, o.size_x_m / 2, o.size_y_m / 2}.corners();
     for (int i = 0; i < 4; ++i) edges.push_back({c[i], c[(i + 1) % 4], 0.0, &o.name});
   }
-  const ContactModel& cm = m.robot.contact;
-  const Pose2 start = pose_before_step(m, s, dt);
-  const Pose2 moved = s.pose;
-  std::vector<Touch> touch(edges.size());
-  normal_passes(m, s, edges, touch);
-  // Coulomb friction. Quasi-statically the legs drive the body as a velocity servo, so the force
-  // at a contact is the impulse that cancels the motion the controller asks for there: its normal
-  // part pushes into the wall, its tangential part drags along it. Within the friction cone
-  // (|tangential| <= wall_friction x normal) the touching point sticks: its slip this step is taken
-  // back; outside it the point slides, held back only by wall_friction x the normal impulse.
+  return edges;
+}
+
+// The motion the locomotion controller asks for this step (none while it is not walking).
+struct AskedMotion {
+  Vec2 v_mps;    // world frame
+  double w_rps;  // yaw rate, after the in-place gait's efficiency
+};
+
+AskedMotion asked_motion(const SimModel& m, const SimState& s) {
   const bool walking = s.mode == SportMode::locomotion && s.t_s >= s.gait_pause_until_s;
   const double yaw_eff = s.inplace_gait ? m.robot.sport.inplace_yaw_efficiency : 1.0;
   const Vec2 v_asked = walking ? rotate({s.target_vx_mps, s.target_vy_mps}, s.pose.yaw_rad) : Vec2{0, 0};
   const double w_asked = walking ? s.target_vyaw_rps * yaw_eff : 0.0;
-  const double rg = cm.rotational_radius_m;
+  return {v_asked, w_asked};
+}
+
+// Coulomb friction. Quasi-statically the legs drive the body as a velocity servo, so the force
+// at a contact is the impulse that cancels the motion the controller asks for there: its normal
+// part pushes into the wall, its tangential part drags along it. Within the friction cone
+// (|tangential| <= wall_friction x normal) the touching point sticks: its slip this step is taken
+// back; outside it the point slides, held back only by wall_friction x the normal impulse.
+// Returns whether any edge was touched.
+bool hold_back_slip(const SimModel& m, SimState& s, const std::vector<Touch>& touch, const Pose2& start,
+                    const AskedMotion& asked, double dt) {
+  const Vec2 v_asked = asked.v_mps;
+  const double w_asked = asked.w_rps;
+  const double rg = m.robot.contact.rotational_radius_m;
   bool any = false;
-  for (std::size_t i = 0; i < edges.size(); ++i) {
+  for (std::size_t i = 0; i < touch.size(); ++i) {
     const Touch& t = touch[i];
     if (!t.active) continue;
     any = true;
@@ -173,26 +184,34 @@ void contact_update(const SimModel& m, SimState& s, double dt) {
         sticks ? std::abs(along) : std::min(std::abs(along), att * mu * std::max(0.0, lambda_n));
     if (held > 0.0) displace(s, rg, now, tangent, along > 0 ? -held : held);
   }
-  if (any) normal_passes(m, s, edges, touch);
+  return any;
+}
 
-  double deepest = 0.0;
-  const std::string* with = nullptr;
+// What the step's contacts came to: the deepest first penetration and whose edge it was.
+struct TouchSummary {
+  double deepest_m = 0.0;
+  const std::string* with = nullptr;  // the deepest edge's name (none: no edge touched)
   int touching_edges = 0;
+};
+
+TouchSummary summarise(const std::vector<Edge>& edges, const std::vector<Touch>& touch) {
+  TouchSummary r;
   for (std::size_t i = 0; i < edges.size(); ++i) {
     if (!touch[i].active) continue;
-    ++touching_edges;
-    if (touch[i].first_depth_m >= deepest) {
-      deepest = touch[i].first_depth_m;
-      with = edges[i].name;
+    ++r.touching_edges;
+    if (touch[i].first_depth_m >= r.deepest_m) {
+      r.deepest_m = touch[i].first_depth_m;
+      r.with = edges[i].name;
     }
   }
-  // Resting against a wall with no push this step is still touching it (no contact flicker).
-  double nearest_gap_m = 1e9;
-  if (touching_edges == 0 && s.in_contact)
-    for (const auto& e : edges) nearest_gap_m = std::min(nearest_gap_m, -resolve(m, s, e, nullptr));
-  const bool touching = touching_edges > 0 || nearest_gap_m < kReleaseGap_m;
+  return r;
+}
 
-  if (touching_edges > 0 && dt > 0.0) {
+// The walls took part of the step's motion: the body's velocity becomes the motion it actually made,
+// and the time the commanded yaw has stalled against them accumulates (or resets).
+void take_motion_made(const ContactModel& cm, SimState& s, const Pose2& moved, double w_asked, bool pushed,
+                      bool touching, double dt) {
+  if (pushed && dt > 0.0) {
     // The walls took this much of the step's motion: the body moves as it actually did.
     const Vec2 shift_body = rotate(s.pose.position_m - moved.position_m, -s.pose.yaw_rad);
     const double yaw_made = s.vyaw_rps + (s.pose.yaw_rad - moved.yaw_rad) / dt;
@@ -207,7 +226,12 @@ void contact_update(const SimModel& m, SimState& s, double dt) {
   } else if (!touching) {
     s.yaw_jam_s = 0.0;
   }
+}
 
+// Contact begins or ends; a leg jammed deep into a wall, or a yaw held stalled too long, is a fall.
+void report_contact(const ContactModel& cm, SimState& s, const TouchSummary& t, bool touching) {
+  const double deepest = t.deepest_m;
+  const std::string* with = t.with;
   s.penetration_m = deepest;
   s.max_penetration_m = std::max(s.max_penetration_m, deepest);
   if (touching && !s.in_contact) {
@@ -231,6 +255,29 @@ void contact_update(const SimModel& m, SimState& s, double dt) {
               : "wedged against " + name + ": the walls held the commanded yaw stalled for " +
                     std::to_string(s.yaw_jam_s) + " s and a foot was caught"});
   }
+}
+
+}  // namespace
+
+void contact_update(const SimModel& m, SimState& s, double dt) {
+  if (m.course.walls.empty() && m.course.obstacles.empty()) return;
+  const std::vector<Edge> edges = course_edges(m.course);
+  const Pose2 start = pose_before_step(m, s, dt);
+  const Pose2 moved = s.pose;
+  std::vector<Touch> touch(edges.size());
+  normal_passes(m, s, edges, touch);
+  const AskedMotion asked = asked_motion(m, s);
+  if (hold_back_slip(m, s, touch, start, asked, dt)) normal_passes(m, s, edges, touch);
+
+  const TouchSummary summary = summarise(edges, touch);
+  // Resting against a wall with no push this step is still touching it (no contact flicker).
+  double nearest_gap_m = 1e9;
+  if (summary.touching_edges == 0 && s.in_contact)
+    for (const auto& e : edges) nearest_gap_m = std::min(nearest_gap_m, -resolve(m, s, e, nullptr));
+  const bool touching = summary.touching_edges > 0 || nearest_gap_m < kReleaseGap_m;
+
+  take_motion_made(m.robot.contact, s, moved, asked.w_rps, summary.touching_edges > 0, touching, dt);
+  report_contact(m.robot.contact, s, summary, touching);
 }
 
 }  // namespace s2d::sim

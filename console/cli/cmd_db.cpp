@@ -107,35 +107,40 @@ void import_trial(const DbArgs& a) {
               static_cast<long long>(store.trial(id).rows.telemetry), a.db.c_str());
 }
 
-void setup(CLI::App& app) {
-  auto args = std::make_shared<DbArgs>();
+void add_check(CLI::App* group, const std::shared_ptr<DbArgs>& args) {
   DbArgs& a = *args;
-  CLI::App* dbc = app.add_subcommand("db", "the SQLite trial store: check, list, export, import, label, ...");
-  dbc->require_subcommand(1);
-
-  auto* check = dbc->add_subcommand("check", "integrity and consistency check; exits 1 on damage");
+  auto* check = group->add_subcommand("check", "integrity and consistency check; exits 1 on damage");
   add_db_option(check, a);
   check->callback([args] {
     auto r = db::check_store(args->db);
     print_check(r);
     if (!r.ok()) set_exit_code(kExitFailure);
   });
+}
 
+void add_list(CLI::App* group, const std::shared_ptr<DbArgs>& args) {
+  DbArgs& a = *args;
   auto* list =
-      dbc->add_subcommand("list", "campaigns and trials (marks trials whose recorder died as interrupted)");
+      group->add_subcommand("list", "campaigns and trials (marks trials whose recorder died as interrupted)");
   add_db_option(list, a);
   list->add_option("--campaign", a.campaign, "only this campaign's trials");
   list->callback([args] { list_store(*args); });
+}
 
-  auto* migrate = dbc->add_subcommand("migrate", "upgrade an older store to this s2d's schema");
+void add_migrate(CLI::App* group, const std::shared_ptr<DbArgs>& args) {
+  DbArgs& a = *args;
+  auto* migrate = group->add_subcommand("migrate", "upgrade an older store to this s2d's schema");
   add_db_option(migrate, a);
   migrate->callback([args] {
     auto store = TrialStore::open(args->db, TrialStore::Access::read_write);
     std::printf("%s: schema version %d\n", args->db.c_str(), store.schema_version());
   });
+}
 
+void add_export(CLI::App* group, const std::shared_ptr<DbArgs>& args) {
+  DbArgs& a = *args;
   auto* exp =
-      dbc->add_subcommand("export", "write one trial as CSV files (telemetry, truth, events, labels, ...)");
+      group->add_subcommand("export", "write one trial as CSV files (telemetry, truth, events, labels, ...)");
   add_db_option(exp, a);
   add_trial_option(exp, a);
   exp->add_option("--out", a.out, "directory to write into (created if missing)")->required();
@@ -145,8 +150,11 @@ void setup(CLI::App& app) {
     std::printf("trial %lld: wrote %zu files into %s\n", static_cast<long long>(args->trial), files.size(),
                 args->out.c_str());
   });
+}
 
-  auto* expc = dbc->add_subcommand("export-campaign", "a campaign's summary as JSON");
+void add_export_campaign(CLI::App* group, const std::shared_ptr<DbArgs>& args) {
+  DbArgs& a = *args;
+  auto* expc = group->add_subcommand("export-campaign", "a campaign's summary as JSON");
   add_db_option(expc, a);
   expc->add_option("--campaign", a.campaign, "campaign name")->required();
   expc->add_flag("--json", a.json, "JSON output (the only format)");
@@ -165,16 +173,23 @@ void setup(CLI::App& app) {
       std::fclose(f);
     }
   });
+}
 
-  auto* backup = dbc->add_subcommand("backup", "consistent copy of the whole store (SQLite online backup)");
+void add_backup(CLI::App* group, const std::shared_ptr<DbArgs>& args) {
+  DbArgs& a = *args;
+  auto* backup = group->add_subcommand("backup", "consistent copy of the whole store (SQLite online backup)");
   add_db_option(backup, a);
   backup->add_option("--out", a.out, "the copy's file name (must not exist)")->required();
   backup->callback([args] {
     db::backup_store(args->db, args->out);
     std::printf("%s -> %s\n", args->db.c_str(), args->out.c_str());
   });
+}
 
-  auto* imp = dbc->add_subcommand("import", "a robot's per-iteration CSV log (or an export) as a new trial");
+void add_import(CLI::App* group, const std::shared_ptr<DbArgs>& args) {
+  DbArgs& a = *args;
+  auto* imp =
+      group->add_subcommand("import", "a robot's per-iteration CSV log (or an export) as a new trial");
   add_db_option(imp, a);
   imp->add_option("--csv", a.csv, "telemetry CSV, columns named like TelemetrySample's fields")->required();
   imp->add_option("--kind", a.kind, "trial kind: stair | corridor | line | e2e")->required();
@@ -193,9 +208,12 @@ void setup(CLI::App& app) {
   imp->add_option("--campaign", a.campaign, "campaign the trial belongs to");
   imp->add_option("--cell", a.cell, "its cell key in that campaign");
   imp->callback([args] { import_trial(*args); });
+}
 
+void add_label(CLI::App* group, const std::shared_ptr<DbArgs>& args) {
+  DbArgs& a = *args;
   auto* label =
-      dbc->add_subcommand("label", "add an outcome label (a new revision if the coder labelled before)");
+      group->add_subcommand("label", "add an outcome label (a new revision if the coder labelled before)");
   add_db_option(label, a);
   add_trial_option(label, a);
   label
@@ -211,8 +229,11 @@ void setup(CLI::App& app) {
     std::printf("trial %lld: %s%s%s = %s (revision %d)\n", static_cast<long long>(l.trial_id),
                 l.source.c_str(), l.coder.empty() ? "" : "/", l.coder.c_str(), l.outcome.c_str(), l.revision);
   });
+}
 
-  auto* ann = dbc->add_subcommand("annotate", "mark a time interval of a trial");
+void add_annotate(CLI::App* group, const std::shared_ptr<DbArgs>& args) {
+  DbArgs& a = *args;
+  auto* ann = group->add_subcommand("annotate", "mark a time interval of a trial");
   add_db_option(ann, a);
   add_trial_option(ann, a);
   ann->add_option("--from", a.from_s, "interval start, trial time s")->required();
@@ -227,8 +248,11 @@ void setup(CLI::App& app) {
     std::printf("trial %lld: annotation %lld [%g, %g] s %s\n", static_cast<long long>(x.trial_id),
                 static_cast<long long>(x.id), x.t_begin_s, x.t_end_s, x.kind.c_str());
   });
+}
 
-  auto* camp = dbc->add_subcommand("campaign", "create a campaign");
+void add_campaign(CLI::App* group, const std::shared_ptr<DbArgs>& args) {
+  DbArgs& a = *args;
+  auto* camp = group->add_subcommand("campaign", "create a campaign");
   add_db_option(camp, a);
   camp->add_option("--name", a.name, "campaign name")->required();
   camp->add_option("--preset", a.preset, "protocol preset it runs")->required();
@@ -239,8 +263,11 @@ void setup(CLI::App& app) {
                                    args->config.empty() ? "{}" : read_json_file(args->config));
     std::printf("campaign %s created %s\n", c.name.c_str(), db::format_utc(c.created_utc_ns).c_str());
   });
+}
 
-  auto* pred = dbc->add_subcommand("predict", "pre-register a prediction for cells that have not run yet");
+void add_predict(CLI::App* group, const std::shared_ptr<DbArgs>& args) {
+  DbArgs& a = *args;
+  auto* pred = group->add_subcommand("predict", "pre-register a prediction for cells that have not run yet");
   add_db_option(pred, a);
   pred->add_option("--campaign", a.campaign, "campaign name")->required();
   pred->add_option("--cell", a.cells, "a predicted cell key (repeat for several)")->required();
@@ -255,6 +282,23 @@ void setup(CLI::App& app) {
     std::printf("campaign %s prediction %d registered %s\nhash %s\n", p.campaign.c_str(), p.seq,
                 db::format_utc(p.registered_utc_ns).c_str(), p.hash.c_str());
   });
+}
+
+void setup(CLI::App& app) {
+  auto args = std::make_shared<DbArgs>();
+  CLI::App* dbc = app.add_subcommand("db", "the SQLite trial store: check, list, export, import, label, ...");
+  dbc->require_subcommand(1);
+  add_check(dbc, args);
+  add_list(dbc, args);
+  add_migrate(dbc, args);
+  add_export(dbc, args);
+  add_export_campaign(dbc, args);
+  add_backup(dbc, args);
+  add_import(dbc, args);
+  add_label(dbc, args);
+  add_annotate(dbc, args);
+  add_campaign(dbc, args);
+  add_predict(dbc, args);
 }
 
 CommandRegistration reg(40, setup);

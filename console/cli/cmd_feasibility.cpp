@@ -120,130 +120,152 @@ void write_grid(const std::string& path, const std::vector<fz::GridPoint>& pts) 
   }
 }
 
-void run(const Args& a) {
-  const double length = positive("--length", a.length, kMaxLength_m);
-  const double width = positive("--width", a.width, kMaxLength_m);
-  const double corridor = positive("--corridor", a.corridor, kMaxCorridor_m);
-  const double push = positive("--push", a.push, kMaxPush_m);
-  if (width > length) {
+// The validated command line.
+struct Inputs {
+  double length_m = 0, width_m = 0, corridor_m = 0, push_m = 0;
+  fz::Options opt;
+  fz::GridSpec grid;  // read only when --grid is given
+};
+
+fz::GridSpec validate_grid(const Args& a, double width) {
+  fz::GridSpec g;
+  g.length_min_m = positive("--grid-length-min", a.l_min, kMaxLength_m);
+  g.length_max_m = positive("--grid-length-max", a.l_max, kMaxLength_m);
+  g.corridor_min_m = positive("--grid-corridor-min", a.c_min, kMaxCorridor_m);
+  g.corridor_max_m = positive("--grid-corridor-max", a.c_max, kMaxCorridor_m);
+  g.length_steps = steps("--grid-length-steps", a.l_steps);
+  g.corridor_steps = steps("--grid-corridor-steps", a.c_steps);
+  if (g.length_min_m >= g.length_max_m) {
+    throw UsageError(
+        fmt::format("--grid-length-min {} must be below --grid-length-max {}", a.l_min, a.l_max));
+  }
+  if (g.corridor_min_m >= g.corridor_max_m) {
+    throw UsageError(
+        fmt::format("--grid-corridor-min {} must be below --grid-corridor-max {}", a.c_min, a.c_max));
+  }
+  if (g.length_min_m < width) {
+    throw UsageError(
+        fmt::format("--grid-length-min {} must be at least --width {} (W <= L)", a.l_min, a.width));
+  }
+  if (a.grid_inplace != "exact" && a.grid_inplace != "disc") {
+    throw UsageError(fmt::format("--grid-inplace must be 'exact' or 'disc', got '{}'", a.grid_inplace));
+  }
+  g.disc_inplace = a.grid_inplace == "disc";
+  const auto parent = std::filesystem::path(a.grid).parent_path();
+  std::error_code ec;
+  if (!parent.empty() && !std::filesystem::is_directory(parent, ec)) {
+    throw UsageError(fmt::format("--grid {}: folder {} does not exist", a.grid, parent.string()));
+  }
+  if (std::filesystem::is_directory(a.grid, ec)) {
+    throw UsageError(fmt::format("--grid {}: is a folder, expected a CSV file name", a.grid));
+  }
+  return g;
+}
+
+Inputs validate(const Args& a) {
+  Inputs in;
+  in.length_m = positive("--length", a.length, kMaxLength_m);
+  in.width_m = positive("--width", a.width, kMaxLength_m);
+  in.corridor_m = positive("--corridor", a.corridor, kMaxCorridor_m);
+  in.push_m = positive("--push", a.push, kMaxPush_m);
+  if (in.width_m > in.length_m) {
     throw UsageError(fmt::format("--width {} must not exceed --length {} (length is along the heading)",
                                  a.width, a.length));
   }
-  fz::Options opt;
-  opt.yaw_step_deg = positive("--yaw-step", a.yaw_step, 1.0, "deg");
-  if (opt.yaw_step_deg < 0.005) {
+  in.opt.yaw_step_deg = positive("--yaw-step", a.yaw_step, 1.0, "deg");
+  if (in.opt.yaw_step_deg < 0.005) {
     throw UsageError(fmt::format("--yaw-step must be at least 0.005 deg, got {}", a.yaw_step));
   }
+  if (!a.grid.empty()) in.grid = validate_grid(a, in.width_m);
+  return in;
+}
 
-  fz::GridSpec g;
-  if (!a.grid.empty()) {
-    g.length_min_m = positive("--grid-length-min", a.l_min, kMaxLength_m);
-    g.length_max_m = positive("--grid-length-max", a.l_max, kMaxLength_m);
-    g.corridor_min_m = positive("--grid-corridor-min", a.c_min, kMaxCorridor_m);
-    g.corridor_max_m = positive("--grid-corridor-max", a.c_max, kMaxCorridor_m);
-    g.length_steps = steps("--grid-length-steps", a.l_steps);
-    g.corridor_steps = steps("--grid-corridor-steps", a.c_steps);
-    if (g.length_min_m >= g.length_max_m) {
-      throw UsageError(
-          fmt::format("--grid-length-min {} must be below --grid-length-max {}", a.l_min, a.l_max));
-    }
-    if (g.corridor_min_m >= g.corridor_max_m) {
-      throw UsageError(
-          fmt::format("--grid-corridor-min {} must be below --grid-corridor-max {}", a.c_min, a.c_max));
-    }
-    if (g.length_min_m < width) {
-      throw UsageError(
-          fmt::format("--grid-length-min {} must be at least --width {} (W <= L)", a.l_min, a.width));
-    }
-    if (a.grid_inplace != "exact" && a.grid_inplace != "disc") {
-      throw UsageError(fmt::format("--grid-inplace must be 'exact' or 'disc', got '{}'", a.grid_inplace));
-    }
-    g.disc_inplace = a.grid_inplace == "disc";
-    const auto parent = std::filesystem::path(a.grid).parent_path();
-    std::error_code ec;
-    if (!parent.empty() && !std::filesystem::is_directory(parent, ec)) {
-      throw UsageError(fmt::format("--grid {}: folder {} does not exist", a.grid, parent.string()));
-    }
-    if (std::filesystem::is_directory(a.grid, ec)) {
-      throw UsageError(fmt::format("--grid {}: is a folder, expected a CSV file name", a.grid));
-    }
-  }
-
-  const auto t0 = std::chrono::steady_clock::now();
-  const fz::Footprint fp{length, width};
-  const fz::Analysis r = fz::analyse(fp, corridor, push, opt);
-  const double analysis_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
+// The analysis at the given corridor, and the grid when asked for, with the time each took.
+struct Outcome {
+  fz::Analysis r;
+  double analysis_s = 0.0;
   double grid_s = 0.0;
   size_t grid_points = 0;
+  bool inplace_ok = false, split_ok = false, any_ok = false;  // feasible at the corridor width
+};
+
+Outcome compute(const Args& a, const Inputs& in) {
+  Outcome o;
+  const auto t0 = std::chrono::steady_clock::now();
+  const fz::Footprint fp{in.length_m, in.width_m};
+  o.r = fz::analyse(fp, in.corridor_m, in.push_m, in.opt);
+  o.analysis_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!a.grid.empty()) {
     const auto t1 = std::chrono::steady_clock::now();
-    const auto pts = fz::feasibility_grid(width, push, g, opt);
+    const auto pts = fz::feasibility_grid(in.width_m, in.push_m, in.grid, in.opt);
     write_grid(a.grid, pts);
-    grid_points = pts.size();
-    grid_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    o.grid_points = pts.size();
+    o.grid_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   }
+  o.inplace_ok = o.r.inplace_residual.depth_m == 0.0;
+  o.split_ok = o.r.split_residual.depth_m == 0.0;
+  o.any_ok = in.corridor_m >= o.r.any_motion.bound_m;
+  return o;
+}
 
-  const bool inplace_ok = r.inplace_residual.depth_m == 0.0;
-  const bool split_ok = r.split_residual.depth_m == 0.0;
-  const bool any_ok = corridor >= r.any_motion.bound_m;
-
-  if (a.json) {
-    nlohmann::json j;
-    j["length_m"] = length;
-    j["width_m"] = width;
-    j["corridor_m"] = corridor;
-    j["push_m"] = push;
-    j["swept_diameter_m"] = r.swept_diameter_m;
-    j["disc_bound_m"] = r.disc_bound_m;
-    j["inplace_exact_bound_m"] = r.inplace_exact_bound_m;
-    j["split_boundary_m"] = r.split_boundary_m;
-    j["residual_at_corridor_m"] = r.split_residual.depth_m;
-    j["any_motion_bound_m"] = r.any_motion.bound_m;
-    j["residual_location"] =
-        split_ok ? nlohmann::json(nullptr) : contact_json(r.split, r.split_residual.worst);
-    j["residual_contacts"] = nlohmann::json::array();
-    for (const auto& k : r.split_residual.contacts) {
-      j["residual_contacts"].push_back(contact_json(r.split, k));
-    }
-    j["residual_stop_position"] = stop_json(r.split_residual.stop);
-    j["disc_bound_factor"] = 1.0 / fz::disc_ratio();
-    j["inscribed_disc"] = {{"diameter_m", r.inscribed_disc_diameter_m},
-                           {"ratio_to_corridor", r.inscribed_disc_ratio},
-                           {"closed_form_ratio", fz::disc_ratio()}};
-    j["inplace_closed_form_m"] = r.inplace_closed_form_m;
-    j["inplace_rotation_centre_at_bound"] = stop_json(r.inplace_bound_centre);
-    j["inplace_residual_at_corridor_m"] = r.inplace_residual.depth_m;
-    j["inplace_residual_location"] =
-        inplace_ok ? nlohmann::json(nullptr) : contact_json(r.inplace, r.inplace_residual.worst);
-    j["split_outer_closed_form_m"] = r.split_outer_closed_form_m;
-    j["split_stop_position_at_bound"] = stop_json(r.split_boundary_stop);
-    j["split_boundary_best_pivot_m"] = r.split_best_pivot_boundary_m;
-    j["split_best_pivot_offset_m"] = r.split_best_pivot_offset_m;
-    j["any_motion_closed_form_m"] = r.any_motion_closed_form_m;
-    j["any_motion_critical_yaw_deg"] = r.any_motion.critical_yaw_deg;
-    j["feasible_at_corridor"] = {{"inplace_by_disc_criterion", corridor >= r.disc_bound_m},
-                                 {"inplace", inplace_ok},
-                                 {"split", split_ok},
-                                 {"any_motion", any_ok}};
-    j["model"] = {
-        {"corner", "right-angle L, both legs of width C, right turn (robot's left faces the outer walls)"},
-        {"arrival", "aligned along leg 1's axis, contact-free"},
-        {"departure", "aligned along leg 2's axis, contact-free"},
-        {"penetration", "largest Euclidean distance of a footprint point into the walls"},
-        {"yaw_step_deg", opt.yaw_step_deg},
-        {"contact_tolerance_m", fz::kContactTolerance_m}};
-    if (!a.grid.empty()) {
-      j["grid"] = {{"file", a.grid}, {"points", grid_points}, {"inplace_criterion", a.grid_inplace}};
-    }
-    std::puts(j.dump(2).c_str());
-    return;
+nlohmann::json outcome_json(const Args& a, const Inputs& in, const Outcome& o) {
+  const fz::Analysis& r = o.r;
+  nlohmann::json j;
+  j["length_m"] = in.length_m;
+  j["width_m"] = in.width_m;
+  j["corridor_m"] = in.corridor_m;
+  j["push_m"] = in.push_m;
+  j["swept_diameter_m"] = r.swept_diameter_m;
+  j["disc_bound_m"] = r.disc_bound_m;
+  j["inplace_exact_bound_m"] = r.inplace_exact_bound_m;
+  j["split_boundary_m"] = r.split_boundary_m;
+  j["residual_at_corridor_m"] = r.split_residual.depth_m;
+  j["any_motion_bound_m"] = r.any_motion.bound_m;
+  j["residual_location"] =
+      o.split_ok ? nlohmann::json(nullptr) : contact_json(r.split, r.split_residual.worst);
+  j["residual_contacts"] = nlohmann::json::array();
+  for (const auto& k : r.split_residual.contacts) {
+    j["residual_contacts"].push_back(contact_json(r.split, k));
   }
+  j["residual_stop_position"] = stop_json(r.split_residual.stop);
+  j["disc_bound_factor"] = 1.0 / fz::disc_ratio();
+  j["inscribed_disc"] = {{"diameter_m", r.inscribed_disc_diameter_m},
+                         {"ratio_to_corridor", r.inscribed_disc_ratio},
+                         {"closed_form_ratio", fz::disc_ratio()}};
+  j["inplace_closed_form_m"] = r.inplace_closed_form_m;
+  j["inplace_rotation_centre_at_bound"] = stop_json(r.inplace_bound_centre);
+  j["inplace_residual_at_corridor_m"] = r.inplace_residual.depth_m;
+  j["inplace_residual_location"] =
+      o.inplace_ok ? nlohmann::json(nullptr) : contact_json(r.inplace, r.inplace_residual.worst);
+  j["split_outer_closed_form_m"] = r.split_outer_closed_form_m;
+  j["split_stop_position_at_bound"] = stop_json(r.split_boundary_stop);
+  j["split_boundary_best_pivot_m"] = r.split_best_pivot_boundary_m;
+  j["split_best_pivot_offset_m"] = r.split_best_pivot_offset_m;
+  j["any_motion_closed_form_m"] = r.any_motion_closed_form_m;
+  j["any_motion_critical_yaw_deg"] = r.any_motion.critical_yaw_deg;
+  j["feasible_at_corridor"] = {{"inplace_by_disc_criterion", in.corridor_m >= r.disc_bound_m},
+                               {"inplace", o.inplace_ok},
+                               {"split", o.split_ok},
+                               {"any_motion", o.any_ok}};
+  j["model"] = {
+      {"corner", "right-angle L, both legs of width C, right turn (robot's left faces the outer walls)"},
+      {"arrival", "aligned along leg 1's axis, contact-free"},
+      {"departure", "aligned along leg 2's axis, contact-free"},
+      {"penetration", "largest Euclidean distance of a footprint point into the walls"},
+      {"yaw_step_deg", in.opt.yaw_step_deg},
+      {"contact_tolerance_m", fz::kContactTolerance_m}};
+  if (!a.grid.empty()) {
+    j["grid"] = {{"file", a.grid}, {"points", o.grid_points}, {"inplace_criterion", a.grid_inplace}};
+  }
+  return j;
+}
 
+std::string outcome_text(const Args& a, const Inputs& in, const Outcome& o) {
+  const fz::Analysis& r = o.r;
   std::string out;
   out +=
       fmt::format("corridor corner: L = {} m, W = {} m, C = {} m, push D = {} m (right angle, equal legs)\n",
-                  length, width, corridor, push);
+                  in.length_m, in.width_m, in.corridor_m, in.push_m);
   out += fmt::format("  swept diameter sqrt(L^2+W^2)               {:.4f} m\n", r.swept_diameter_m);
   out +=
       fmt::format("  largest disc in the junction               {:.4f} m = {:.4f} C (2(2-sqrt2) = {:.4f})\n",
@@ -259,14 +281,14 @@ void run(const Args& a) {
       "  any rigid motion bound                     {:.4f} m (closed form {:.4f}, tightest at yaw {:.1f} "
       "deg)\n",
       r.any_motion.bound_m, r.any_motion_closed_form_m, r.any_motion.critical_yaw_deg);
-  out += fmt::format("at C = {} m:\n", corridor);
-  if (inplace_ok) {
+  out += fmt::format("at C = {} m:\n", in.corridor_m);
+  if (o.inplace_ok) {
     out += "  in-place turn: contact-free\n";
   } else {
     out += fmt::format("  in-place turn: blocked, residual {:.2f} cm: {}\n",
                        100.0 * r.inplace_residual.depth_m, where(r.inplace, r.inplace_residual.worst));
   }
-  if (split_ok) {
+  if (o.split_ok) {
     out += "  split turn: contact-free\n";
   } else {
     out += fmt::format(
@@ -278,13 +300,23 @@ void run(const Args& a) {
       out += fmt::format("    {:.2f} cm: {}\n", 100.0 * k.depth_m, where(r.split, k));
     }
   }
-  out += fmt::format("  any rigid motion: {}\n", any_ok ? "passes" : "cannot pass");
-  out += fmt::format("computed in {:.3f} s", analysis_s);
+  out += fmt::format("  any rigid motion: {}\n", o.any_ok ? "passes" : "cannot pass");
+  out += fmt::format("computed in {:.3f} s", o.analysis_s);
   if (!a.grid.empty()) {
-    out += fmt::format("; grid of {} points written to {} in {:.3f} s", grid_points, a.grid, grid_s);
+    out += fmt::format("; grid of {} points written to {} in {:.3f} s", o.grid_points, a.grid, o.grid_s);
   }
   out += "\n";
-  std::fputs(out.c_str(), stdout);
+  return out;
+}
+
+void run(const Args& a) {
+  const Inputs in = validate(a);
+  const Outcome o = compute(a, in);
+  if (a.json) {
+    std::puts(outcome_json(a, in, o).dump(2).c_str());
+  } else {
+    std::fputs(outcome_text(a, in, o).c_str(), stdout);
+  }
 }
 
 const CommandRegistration kFeasibility(70, [](CLI::App& app) {
