@@ -72,7 +72,7 @@ void run(const CampaignOptions& o) {
                 r.prediction->hash.c_str());
 }
 
-const CommandRegistration reg(50, [](CLI::App& app) {
+const CommandRegistration reg(50, [](CLI::App& app, CommandResult&) {
   auto* c = app.add_subcommand("campaign", "Campaigns of simulated trials recorded into the trial store");
   c->require_subcommand(1);
   auto o = std::make_shared<CampaignOptions>();

@@ -107,14 +107,14 @@ void import_trial(const DbArgs& a) {
               static_cast<long long>(store.trial(id).rows.telemetry), a.db.c_str());
 }
 
-void add_check(CLI::App* group, const std::shared_ptr<DbArgs>& args) {
+void add_check(CLI::App* group, const std::shared_ptr<DbArgs>& args, CommandResult& result) {
   DbArgs& a = *args;
   auto* check = group->add_subcommand("check", "integrity and consistency check; exits 1 on damage");
   add_db_option(check, a);
-  check->callback([args] {
+  check->callback([args, &result] {
     auto r = db::check_store(args->db);
     print_check(r);
-    if (!r.ok()) set_exit_code(kExitFailure);
+    if (!r.ok()) result.exit_code = kExitFailure;
   });
 }
 
@@ -284,11 +284,11 @@ void add_predict(CLI::App* group, const std::shared_ptr<DbArgs>& args) {
   });
 }
 
-void setup(CLI::App& app) {
+void setup(CLI::App& app, CommandResult& result) {
   auto args = std::make_shared<DbArgs>();
   CLI::App* dbc = app.add_subcommand("db", "the SQLite trial store: check, list, export, import, label, ...");
   dbc->require_subcommand(1);
-  add_check(dbc, args);
+  add_check(dbc, args, result);
   add_list(dbc, args);
   add_migrate(dbc, args);
   add_export(dbc, args);

@@ -319,7 +319,7 @@ void run(const Args& a) {
   }
 }
 
-const CommandRegistration kFeasibility(70, [](CLI::App& app) {
+const CommandRegistration kFeasibility(70, [](CLI::App& app, CommandResult&) {
   auto args = std::make_shared<Args>();
   CLI::App* c = app.add_subcommand(
       "feasibility",

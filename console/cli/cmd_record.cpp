@@ -90,7 +90,7 @@ void record(const RecordArgs& a) {
   print_totals(rec.stats());
 }
 
-const CommandRegistration reg(60, [](CLI::App& app) {
+const CommandRegistration reg(60, [](CLI::App& app, CommandResult&) {
   auto a = std::make_shared<RecordArgs>();
   auto* c =
       app.add_subcommand("record", "Record every trial on a DDS domain into the trial store (until Ctrl-C)");

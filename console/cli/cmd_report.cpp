@@ -28,7 +28,7 @@ void run(const ReportOptions& o) {
     std::fputs(campaign::format_report_text(r).c_str(), stdout);
 }
 
-const CommandRegistration reg(55, [](CLI::App& app) {
+const CommandRegistration reg(55, [](CLI::App& app, CommandResult&) {
   auto o = std::make_shared<ReportOptions>();
   auto* c =
       app.add_subcommand("report", "The paper's Tables 5-8, the H1-H3 tests and kappa from a trial store");

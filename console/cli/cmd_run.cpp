@@ -44,7 +44,8 @@ void print_summary(const loop::TrialSummary& s) {
                              s.line.traversal_time_s, s.line.lost_line_events, s.line.max_recovery_s);
 }
 
-void run(RunOptions& o) {
+// The exit code: kExitFailure when the trial did not succeed.
+int run(RunOptions& o) {
   auto& t = o.trial;
   if (t.rate_hz) require_range("--rate", *t.rate_hz, 0.5, 1000.0);
   if (t.speed_mps) require_range("--speed", *t.speed_mps, 0.01, 3.8);
@@ -75,10 +76,10 @@ void run(RunOptions& o) {
     if (o.events)
       for (const auto& e : rec.events) std::cout << fmt::format("  {:8.3f} {}: {}\n", e.t_s, e.kind, e.detail);
   }
-  if (!sum.success) set_exit_code(kExitFailure);
+  return sum.success ? kExitOk : kExitFailure;
 }
 
-const CommandRegistration reg(30, [](CLI::App& app) {
+const CommandRegistration reg(30, [](CLI::App& app, CommandResult& result) {
   auto o = std::make_shared<RunOptions>();
   auto* c = app.add_subcommand("run", "Run one trial in lockstep with the simulated Go2 and print its summary");
   c->add_option("--trial", o->trial.kind, "Trial kind: e2e | line | corridor | stair")
@@ -101,7 +102,7 @@ const CommandRegistration reg(30, [](CLI::App& app) {
   c->add_option("--trace", o->trace, "Write every loop iteration and the ground truth to this CSV");
   c->add_flag("--json", o->json, "Print one JSON object");
   c->add_flag("--events", o->events, "Also print every event");
-  c->callback([o] { run(*o); });
+  c->callback([o, &result] { result.exit_code = run(*o); });
 });
 
 }  // namespace

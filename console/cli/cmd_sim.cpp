@@ -49,7 +49,7 @@ void run(const SimOptions& o) {
   for (const auto& e : events) std::cout << fmt::format("  {:8.3f} s {}: {}\n", e.t_s, e.kind, e.detail);
 }
 
-const CommandRegistration reg(20, [](CLI::App& app) {
+const CommandRegistration reg(20, [](CLI::App& app, CommandResult&) {
   auto o = std::make_shared<SimOptions>();
   auto* c = app.add_subcommand("sim", "Drive the simulated Go2 from a command script; write sensors and ground truth");
   c->add_option("--course", o->course, "Course: e2e | line | corridor | stair")

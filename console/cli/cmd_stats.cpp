@@ -28,7 +28,7 @@ void run_ablation(const StatsAblationOptions& o) {
   if (!r.logistic.fit) std::fprintf(stderr, "s2d: warning: no logistic fit: %s\n", r.logistic.error.c_str());
 }
 
-const CommandRegistration kStats(60, [](CLI::App& app) {
+const CommandRegistration kStats(58, [](CLI::App& app, CommandResult&) {
   CLI::App* stats = app.add_subcommand("stats", "The paper's statistics on counts given by hand");
   stats->require_subcommand(1);
   auto opts = std::make_shared<StatsAblationOptions>();

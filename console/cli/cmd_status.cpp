@@ -23,7 +23,7 @@ std::string age(double s) {
   return s < 0 ? "never" : fmt::format("{:.3f} s", s);
 }
 
-void status(const StatusArgs& a) {
+int status(const StatusArgs& a) {
   require_range("--domain", a.domain, 0, 232);
   require_range("--timeout-s", a.timeout_s, 0.1, 3600);
   dds::Participant pp(a.domain);
@@ -31,12 +31,11 @@ void status(const StatusArgs& a) {
       pp, std::chrono::milliseconds(static_cast<std::int64_t>(a.timeout_s * 1000)));
   if (!s) {
     std::fprintf(stderr, "s2d: no agent status on domain %d within %g s\n", a.domain, a.timeout_s);
-    set_exit_code(kExitNoAnswer);
-    return;
+    return kExitNoAnswer;
   }
   if (a.json) {
     std::printf("%s\n", console::to_json(*s).c_str());
-    return;
+    return kExitOk;
   }
   const double status_age_s = static_cast<double>(dds::wall_clock_ns() - s->stamp_ns) * 1e-9;
   std::printf("agent %s (s2d %s), robot backend %s, status %.1f s old\n", s->agent_id.c_str(),
@@ -54,16 +53,17 @@ void status(const StatusArgs& a) {
               age(s->lowstate_age_s).c_str(), age(s->sportstate_age_s).c_str(), age(s->range_age_s).c_str(),
               age(s->camera_age_s).c_str());
   std::printf("hostile samples %u, telemetry published %u\n", s->hostile_samples, s->telemetry_published);
+  return kExitOk;
 }
 
-const CommandRegistration reg(62, [](CLI::App& app) {
+const CommandRegistration reg(62, [](CLI::App& app, CommandResult& result) {
   auto a = std::make_shared<StatusArgs>();
   auto* c = app.add_subcommand("status", "Print the agent's status on a DDS domain");
   c->add_option("--domain", a->domain, "DDS domain id, 0..232 (0 = a real Go2)")->required();
   c->add_flag("--json", a->json, "One JSON object");
   c->add_option("--timeout-s", a->timeout_s, "Wait this long for the agent's status (default 3)");
   c->footer("Exit codes: 0 status printed, 2 bad usage, 5 no agent status in time.");
-  c->callback([a] { status(*a); });
+  c->callback([a, &result] { result.exit_code = status(*a); });
 });
 
 }  // namespace

@@ -94,7 +94,8 @@ int outcome_code(const console::AgentEvent& end) {
   return success ? kExitOk : kExitFailure;
 }
 
-void start(TrialArgs& a) {
+// The exit code: by outcome with --wait, else whether the agent accepted and ended the trial.
+int start(TrialArgs& a) {
   validate_common(a);
   const console::TrialRequest req = build_request(a);
   if (a.timeout_s != 0) require_range("--timeout-s", a.timeout_s, 0.1, 86400);
@@ -107,20 +108,17 @@ void start(TrialArgs& a) {
   console::TrialClient client(pp, a.console_id);
   if (!client.wait_for_agent(ms(a.agent_timeout_s))) {
     std::fprintf(stderr, "s2d: no agent on domain %d answered within %g s\n", a.domain, a.agent_timeout_s);
-    set_exit_code(kExitNoAnswer);
-    return;
+    return kExitNoAnswer;
   }
   const auto seq = client.send("start", console::start_config_json(req));
   const auto answer = client.wait_answer(seq, {"accepted", "rejected"}, ms(a.agent_timeout_s));
   if (!answer) {
     std::fprintf(stderr, "s2d: the agent did not answer the start command within %g s\n", a.agent_timeout_s);
-    set_exit_code(kExitNoAnswer);
-    return;
+    return kExitNoAnswer;
   }
   if (answer->kind == "rejected") {
     std::fprintf(stderr, "s2d: trial rejected: %s\n", answer->detail.c_str());
-    set_exit_code(kExitRejected);
-    return;
+    return kExitRejected;
   }
   if (!a.wait) {
     std::printf("trial %llu accepted: %s\n", static_cast<unsigned long long>(answer->trial_uid),
@@ -136,8 +134,7 @@ void start(TrialArgs& a) {
     if (!end && client.seconds_since_agent_heard() > kAgentLostS) {
       std::fprintf(stderr, "s2d: the agent went silent during trial %llu (no status or event for %g s)\n",
                    static_cast<unsigned long long>(answer->trial_uid), kAgentLostS);
-      set_exit_code(kExitAgentLost);
-      return;
+      return kExitAgentLost;
     }
     if (!end && !stop_sent && console::stop_requested()) {
       client.send("stop");
@@ -147,21 +144,20 @@ void start(TrialArgs& a) {
   if (!end) {
     std::fprintf(stderr, "s2d: trial %llu did not end within %g s\n",
                  static_cast<unsigned long long>(answer->trial_uid), end_timeout_s);
-    set_exit_code(kExitNoAnswer);
-    return;
+    return kExitNoAnswer;
   }
   if (a.wait) {
     std::cout << end->json << "\n";
     if (end->kind == "aborted") std::fprintf(stderr, "s2d: trial aborted: %s\n", end->detail.c_str());
-    set_exit_code(outcome_code(*end));
-  } else {
-    std::printf("trial %llu %s: %s\n", static_cast<unsigned long long>(end->trial_uid), end->kind.c_str(),
-                end->detail.c_str());
+    return outcome_code(*end);
   }
+  std::printf("trial %llu %s: %s\n", static_cast<unsigned long long>(end->trial_uid), end->kind.c_str(),
+              end->detail.c_str());
+  return kExitOk;
 }
 
 // estop / clear: send, print the agent's answer.
-void simple_command(TrialArgs& a, const std::string& kind) {
+int simple_command(TrialArgs& a, const std::string& kind) {
   validate_common(a);
   if (a.timeout_s != 0) require_range("--timeout-s", a.timeout_s, 0.1, 3600);
   dds::Participant pp(a.domain);
@@ -169,18 +165,16 @@ void simple_command(TrialArgs& a, const std::string& kind) {
   const double t = a.timeout_s > 0 ? a.timeout_s : a.agent_timeout_s;
   if (!client.wait_for_agent(ms(t))) {
     std::fprintf(stderr, "s2d: no agent on domain %d answered within %g s\n", a.domain, t);
-    set_exit_code(kExitNoAnswer);
-    return;
+    return kExitNoAnswer;
   }
   const auto seq = client.send(kind);
   const auto answer = client.wait_answer(seq, {}, ms(t));
   if (!answer) {
     std::fprintf(stderr, "s2d: the agent did not answer '%s' within %g s\n", kind.c_str(), t);
-    set_exit_code(kExitNoAnswer);
-    return;
+    return kExitNoAnswer;
   }
   std::printf("%s: %s\n", answer->kind.c_str(), answer->detail.c_str());
-  if (answer->kind == "rejected") set_exit_code(kExitRejected);
+  return answer->kind == "rejected" ? kExitRejected : kExitOk;
 }
 
 void add_common(CLI::App* c, TrialArgs& a) {
@@ -191,7 +185,7 @@ void add_common(CLI::App* c, TrialArgs& a) {
   c->footer(kExitHelp);
 }
 
-const CommandRegistration reg(61, [](CLI::App& app) {
+const CommandRegistration reg(61, [](CLI::App& app, CommandResult& result) {
   auto a = std::make_shared<TrialArgs>();
   auto* trial = app.add_subcommand("trial", "Command the agent over DDS: start a trial, e-stop, clear");
   trial->require_subcommand(1);
@@ -219,20 +213,20 @@ const CommandRegistration reg(61, [](CLI::App& app) {
               "one line when accepted and one when it ends (the lease is held either way)");
   s->add_option("--timeout-s", a->timeout_s,
                 "Give up waiting for the end after this long (default: duration + 30 s)");
-  s->callback([a] { start(*a); });
+  s->callback([a, &result] { result.exit_code = start(*a); });
 
   auto* e =
       trial->add_subcommand("estop", "E-stop: the robot stops at once and the latch holds until cleared");
   add_common(e, *a);
   e->add_option("--timeout-s", a->timeout_s,
                 "Wait this long for the agent's answer (default: --agent-timeout-s)");
-  e->callback([a] { simple_command(*a, "estop"); });
+  e->callback([a, &result] { result.exit_code = simple_command(*a, "estop"); });
 
   auto* c = trial->add_subcommand("clear", "Clear a latched e-stop");
   add_common(c, *a);
   c->add_option("--timeout-s", a->timeout_s,
                 "Wait this long for the agent's answer (default: --agent-timeout-s)");
-  c->callback([a] { simple_command(*a, "clear"); });
+  c->callback([a, &result] { result.exit_code = simple_command(*a, "clear"); });
   trial->footer(kExitHelp);
 });
 

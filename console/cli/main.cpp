@@ -1,10 +1,10 @@
 // `s2d`: the batch command-line tool. Subcommands register themselves (command_registry.hpp).
 #include <CLI/CLI.hpp>
-#include <algorithm>
 #include <cstdio>
 #include <exception>
 
 #include "console/cli/command_registry.hpp"
+#include "console/cli/subcommand_words.hpp"
 #include "shared/core/error.hpp"
 
 int main(int argc, char** argv) {
@@ -12,10 +12,13 @@ int main(int argc, char** argv) {
   CLI::App app{"s2d (Stop-to-Decide): simulated Go2 trials, navigation stack, trial store and analysis"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "s2d 0.1.0");
-  auto commands = registered_commands();
-  std::sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) { return a.order < b.order; });
-  for (const auto& c : commands) c.setup(app);
+  CommandResult result;
   try {
+    for (const auto& c : registered_commands()) c.setup(app, result);
+    if (const auto wrong = unknown_subcommand_message(app, argc, argv)) {
+      std::fprintf(stderr, "s2d: %s\n", wrong->c_str());
+      return kExitUsage;
+    }
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
@@ -37,5 +40,5 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "s2d: error: %s\n", e.what());
     return kExitFailure;
   }
-  return exit_code();
+  return result.exit_code;
 }
