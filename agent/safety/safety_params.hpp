@@ -1,4 +1,4 @@
-// The safety supervisor's limits (issue 5, 2.3). Fixed by the robot's API and the deployment, not
+// The safety supervisor's limits. Fixed by the robot's API and the deployment, not
 // tuned per trial.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Records every trial an agent runs, from DDS into the trial store (issue 5, section 4). It reads
+// Records every trial an agent runs, from DDS into the trial store. It reads
 // rt/s2d/trial/event, rt/s2d/telemetry, rt/s2d/roi and rt/s2d/sim/truth (when a simulator publishes
 // it) and writes each trial with the store's db::Recorder:
 //   - a trial opens on its `started` event (kind, seed and the configuration from the event's JSON)
@@ -15,7 +15,7 @@
 //     telemetry's (stamp_ns, t_s) pairs (truth_clock.hpp); while no trial is open it is held too;
 //   - hostile samples (non-finite times, out-of-order stamps, oversized or malformed images, unknown
 //     trial ids) are counted and dropped, never trusted.
-// Threads (issue 5, 5.3: latency): the streams are taken in data-available listeners, on Cyclone's
+// Threads, for latency: the streams are taken in data-available listeners, on Cyclone's
 // receive thread the moment a sample arrives, checked and handed to the store's queues there (never
 // waiting on SQLite: each db::Recorder writes on its own thread). Events and the agent's status are
 // taken on the recorder's own thread, which also opens and closes trials in the store (that waits

@@ -1,4 +1,4 @@
-// The console's side of the trial link (issue 5, section 4): holds the agent's lease by sending
+// The console's side of the trial link: holds the agent's lease by sending
 // heartbeats (~10 Hz) on rt/s2d/heartbeat under its console_id, sends trial commands (start, stop,
 // estop, clear) on rt/s2d/trial/command and collects the agent's events and status, so a caller can
 // wait for the event answering a command or ending a trial. One thread does the heartbeat and the

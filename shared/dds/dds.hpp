@@ -35,7 +35,7 @@ class Entity {
   dds_entity_t e_ = 0;
 };
 
-// How a topic's endpoints behave. Profiles below are the project's choices (issue 5, 1.2).
+// How a topic's endpoints behave. Profiles below are the project's choices.
 struct QosProfile {
   bool reliable = false;
   bool transient_local = false;
@@ -172,7 +172,7 @@ int Reader<T>::alive_writers() const {
   return liveliness_alive_count(r_.get());
 }
 
-// Real-time scheduling for the link's latency-critical threads (issue 5, 5.3): the thread that writes
+// Real-time scheduling for the link's latency-critical threads: the thread that writes
 // a stream, Cyclone's receive threads (best-effort samples are delivered to readers on them) and the
 // thread that takes them. On 2 cores shared with compilers, a normal (SCHED_OTHER) thread woken by a
 // sample can wait milliseconds behind a compiler (one 4 ms tick at HZ=250); a SCHED_FIFO thread

@@ -4,7 +4,7 @@
 
 namespace s2d::dds::topics {
 
-// Unitree's own topics (../shared/reference/go2-dds-interface.md section 1).
+// Unitree's own topics, named as the Go2 and unitree_sdk2 name them.
 inline constexpr const char* kLowState = "rt/lowstate";
 inline constexpr const char* kSportModeState = "rt/sportmodestate";
 inline constexpr const char* kRangeInfo = "rt/utlidar/range_info";

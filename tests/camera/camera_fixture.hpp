@@ -11,7 +11,7 @@
 
 namespace s2d::testing {
 
-// The Go2 front camera described in issue 2 / the lead's brief.
+// A Go2 front camera for the tests: 640 x 480 px at 15 Hz, 70 deg horizontal field of view.
 inline const char* kDefaultCameraJson = R"({
   "width_px": 640, "height_px": 480, "rate_hz": 15, "hfov_deg": 70,
   "position_m": [0.30, 0.0, 0.05], "pitch_down_deg": 35,

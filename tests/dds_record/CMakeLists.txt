@@ -14,7 +14,7 @@ s2d_add_test(test_dds_recorder SOURCES test_dds_recorder.cpp
 target_compile_definitions(test_dds_recorder PRIVATE S2D_TEST_PUBLISHER="$<TARGET_FILE:dds_test_publisher>")
 add_dependencies(test_dds_recorder dds_test_publisher)
 
-# The link under the issue's load (10 minutes by default); a program, not a ctest test.
+# The link under its target load, 500 Hz telemetry plus 30 Hz ROI JPEGs (10 minutes by default); a program, not a ctest test.
 if(S2D_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(bench_dds_link bench_dds_link.cpp)

@@ -1,4 +1,4 @@
-// The console's DDS link under the issue's load (issue 5, section 5.3): telemetry at 500 Hz plus ROI
+// The console's DDS link under its target load: telemetry at 500 Hz plus ROI
 // JPEGs (~20-40 kB) at 30 Hz from a separate publisher process over loopback into the DdsRecorder and
 // its SQLite file, for --duration-s (default 600 s = 10 minutes). Reports per stream the samples sent,
 // received and lost (by seq), the one-way latency p50/p99/max (stamp_ns -> taken), the rows committed

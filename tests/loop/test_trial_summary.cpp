@@ -1,6 +1,6 @@
 // Trial records and summaries: the stair arrival carried from the coordinator's state (not parsed
 // from event text), the line route judged against the track's end, and the `s2d run --json` keys of
-// every trial kind (issue 3, section 4).
+// every trial kind.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>

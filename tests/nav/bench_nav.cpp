@@ -1,4 +1,4 @@
-// Per-iteration cost of the coordinator (issue 3, section 3.2). The line pipeline's cost on a
+// Per-iteration cost of the coordinator. The line pipeline's cost on a
 // rendered 640x480 frame is measured by tests/line/bench_line.
 // Run: build/tests/nav/bench_nav
 #include <benchmark/benchmark.h>

@@ -1,4 +1,4 @@
-// Simulated seconds per wall second (issue 2, section 5): the stair-only course without the camera
+// Simulated seconds per wall second: the stair-only course without the camera
 // (target >= 1000x real time) and the full course with the camera at its rate (target >= 100x).
 // Run: build/tests/sim/bench_sim   (counters: sim_s_per_wall_s)
 #include <benchmark/benchmark.h>

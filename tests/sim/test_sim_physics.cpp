@@ -1,4 +1,4 @@
-// Static and scripted checks of the simulated Go2's physics on the paper's course (issue 2, 5).
+// Static and scripted checks of the simulated Go2's physics on the paper's course.
 #include <gtest/gtest.h>
 
 #include <algorithm>

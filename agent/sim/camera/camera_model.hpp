@@ -1,4 +1,4 @@
-// The simulated Go2's front camera as an immutable description (issue 2, section 3.6): a pinhole at the
+// The simulated Go2's front camera as an immutable description: a pinhole at the
 // robot's front, tilted down toward the floor, with its photometric imperfections. Loaded once from the
 // "camera" object of assets/robot.json and validated; the renderer and the geometry read it.
 #pragma once
