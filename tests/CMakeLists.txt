@@ -2,9 +2,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# s2d_add_test(NAME src... LIBS lib...): one test executable, its cases discovered for ctest.
+# s2d_add_test(NAME [SERIAL] SOURCES src... LIBS lib... [TIMEOUT s] [ENV k=v...]): one test executable,
+# its cases discovered for ctest; SERIAL runs each case alone.
 function(s2d_add_test name)
-  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;ENV" ${ARGN})
+  cmake_parse_arguments(T "SERIAL" "TIMEOUT" "SOURCES;LIBS;ENV" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE S2D_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -13,8 +14,12 @@ function(s2d_add_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 120)
   endif()
+  set(serial)
+  if(T_SERIAL)
+    set(serial RUN_SERIAL TRUE)  # real-time tests: no other ctest test competes for the cores
+  endif()
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
-    PROPERTIES TIMEOUT ${T_TIMEOUT} ENVIRONMENT "S2D_ASSETS=${S2D_ASSETS_DIR};${T_ENV}")
+    PROPERTIES TIMEOUT ${T_TIMEOUT} ENVIRONMENT "S2D_ASSETS=${S2D_ASSETS_DIR};${T_ENV}" ${serial})
 endfunction()
 
 file(GLOB _suites LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)

@@ -1,5 +1,6 @@
 // s2d-agent --robot go2 against s2d-sim, both child processes on one domain (Unitree's topics over
-// loopback), compared with the same trial in lockstep. Domain ids 130-139 belong to this file.
+// loopback), compared with the same trial in lockstep. Domain ids 130-139 belong to this file; the
+// comparisons run alone (RUN_SERIAL) and again on 135-138 when s2d-sim fell behind real time.
 #include <fmt/format.h>
 
 #include <cstdlib>
@@ -100,14 +101,31 @@ msg::TrialEventWire run_over_dds(int domain, const std::string& kind, std::uint6
   return end ? *end : msg::TrialEventWire{};
 }
 
+// The DDS run is compared with lockstep only if s2d-sim kept real time all through it. A run in which
+// it fell behind (re-based its clock) is run again on a fresh domain; the test fails, saying so, only
+// if every attempt fell behind. It never skips: on a loaded host it takes the time it needs.
+msg::TrialEventWire run_in_real_time(const std::vector<int>& domains, const std::string& kind,
+                                     std::uint64_t seed, double timeout_s) {
+  std::string behind;
+  for (const int domain : domains) {
+    int resyncs = 0;
+    const auto end = run_over_dds(domain, kind, seed, timeout_s, resyncs);
+    if (::testing::Test::HasFailure() || resyncs <= 0) return end;
+    behind += fmt::format("{}domain {}: {} resyncs", behind.empty() ? "" : ", ", domain, resyncs);
+    std::cerr << "s2d-sim fell behind real time " << resyncs << " times on domain " << domain
+              << "; running the trial again\n";
+  }
+  ADD_FAILURE() << "s2d-sim fell behind real time in every one of " << domains.size() << " attempts ("
+                << behind << "): the host is too loaded to compare a real-time trial with lockstep";
+  return {};
+}
+
 }  // namespace
 
 TEST(AgentGo2, StairTrialOverDdsMatchesLockstep) {
   const auto ref = lockstep("stair", 1);
-  int resyncs = 0;
-  const auto end = run_over_dds(130, "stair", 1, 45.0, resyncs);
+  const auto end = run_in_real_time({130, 135, 137}, "stair", 1, 45.0);
   ASSERT_EQ(end.event.kind, "finished") << end.event.detail;
-  if (resyncs > 0) GTEST_SKIP() << "s2d-sim fell behind real time " << resyncs << " times (host overloaded)";
   const auto sum = nlohmann::json::parse(end.json);
   EXPECT_EQ(sum["success"].get<bool>(), ref.success) << end.json;
   ASSERT_TRUE(ref.truth_outcome);
@@ -118,10 +136,8 @@ TEST(AgentGo2, StairTrialOverDdsMatchesLockstep) {
 
 TEST(AgentGo2, CorridorTrialOverDdsMatchesLockstep) {
   const auto ref = lockstep("corridor", 1);
-  int resyncs = 0;
-  const auto end = run_over_dds(131, "corridor", 1, 45.0, resyncs);
+  const auto end = run_in_real_time({131, 136, 138}, "corridor", 1, 45.0);
   ASSERT_EQ(end.event.kind, "finished") << end.event.detail;
-  if (resyncs > 0) GTEST_SKIP() << "s2d-sim fell behind real time " << resyncs << " times (host overloaded)";
   const auto sum = nlohmann::json::parse(end.json);
   EXPECT_EQ(sum["success"].get<bool>(), ref.success) << end.json;
   EXPECT_EQ(sum["wall_contact"].get<bool>(), ref.corridor.wall_contact) << end.json;

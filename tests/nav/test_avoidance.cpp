@@ -8,11 +8,10 @@
 
 #include "agent/nav/avoidance.hpp"
 #include "agent/nav/nav_params.hpp"
+#include "shared/math/vec2.hpp"
 
 namespace s2d::nav {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct Box {
   double x0, x1, y0, y1;  // axis-aligned, robot stop frame (x along the line, y left)
@@ -46,12 +45,12 @@ TEST(Avoidance, TheArcAwayCircleClearsTheDesignObstacleFromTheStopRange) {
       const double hl = a.footprint_length_m / 2 + a.clearance_m - 1e-3,
                    hw = a.footprint_width_m / 2 + a.clearance_m - 1e-3;
       for (int k = 0; k < 360; ++k) {
-        const double turned = k * kPi / 180.0, r = plan.away_radius_m;
+        const double turned = deg_to_rad(k), r = plan.away_radius_m;
         const double x = r * std::sin(turned), y = side * r * (1 - std::cos(turned));
         ASSERT_FALSE(overlaps(design, x, y, side * turned, hl, hw)) << "at " << k << " deg";
       }
       // The straight is tangent to circle A at heading phi and to circle B (around the centre).
-      const double phi = side * plan.tangent_deg * kPi / 180.0, ra = plan.away_radius_m;
+      const double phi = deg_to_rad(side * plan.tangent_deg), ra = plan.away_radius_m;
       const double p1x = ra * std::sin(std::abs(phi)), p1y = side * ra * (1 - std::cos(phi));
       const double p2x = p1x + plan.straight_m * std::cos(phi), p2y = p1y + plan.straight_m * std::sin(phi);
       const double cx = front + a.obstacle_depth_m / 2;

@@ -7,11 +7,10 @@
 #include <cmath>
 
 #include "agent/nav/corridor_maneuver.hpp"
+#include "shared/math/vec2.hpp"
 
 namespace s2d::nav {
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 // A stand-in for the robot: the yaw rate follows the command after a latency with a first-order
 // response (as a trot does), and the forward speed integrates into odometry x.
@@ -59,22 +58,22 @@ struct Bench {
   double settled_yaw_deg() {
     pending_rate = 0.0;
     physics(1.5);
-    return yaw_rad / kDeg;
+    return rad_to_deg(yaw_rad);
   }
 };
 
 TEST(Corridor, YawClosureStopsWhenTheRemainingAngleIsWithinTheBrakingAngle) {
   // 10 deg left at 0.5 rad/s with a 0.17 s lead: 4.9 deg still to come after the stop; not yet.
-  EXPECT_FALSE(yaw_closed(10 * kDeg, 0.5, 0.17, 1.0 / 15));
+  EXPECT_FALSE(yaw_closed(deg_to_rad(10), 0.5, 0.17, 1.0 / 15));
   // 5.5 deg left: stopping now ends 0.6 deg short, one period later would end 1.3 deg over.
-  EXPECT_TRUE(yaw_closed(5.5 * kDeg, 0.5, 0.17, 1.0 / 15));
-  EXPECT_FALSE(yaw_closed(7.0 * kDeg, 0.5, 0.17, 1.0 / 15));
+  EXPECT_TRUE(yaw_closed(deg_to_rad(5.5), 0.5, 0.17, 1.0 / 15));
+  EXPECT_FALSE(yaw_closed(deg_to_rad(7.0), 0.5, 0.17, 1.0 / 15));
   // Not turning yet: only a reached target closes; past the target always closes.
-  EXPECT_FALSE(yaw_closed(1 * kDeg, 0.0, 0.17, 1.0 / 15));
-  EXPECT_TRUE(yaw_closed(-0.5 * kDeg, 0.0, 0.17, 1.0 / 15));
+  EXPECT_FALSE(yaw_closed(deg_to_rad(1), 0.0, 0.17, 1.0 / 15));
+  EXPECT_TRUE(yaw_closed(deg_to_rad(-0.5), 0.0, 0.17, 1.0 / 15));
   // No lead: closes on the nearest tick to the target.
-  EXPECT_FALSE(yaw_closed(2.0 * kDeg, 0.5, 0.0, 1.0 / 15));
-  EXPECT_TRUE(yaw_closed(0.9 * kDeg, 0.5, 0.0, 1.0 / 15));
+  EXPECT_FALSE(yaw_closed(deg_to_rad(2.0), 0.5, 0.0, 1.0 / 15));
+  EXPECT_TRUE(yaw_closed(deg_to_rad(0.9), 0.5, 0.0, 1.0 / 15));
 }
 
 TEST(Corridor, CreepsToTheStopPositionAndStandsOffTheOuterWall) {
@@ -139,14 +138,14 @@ TEST(Corridor, SplitManeuverTurnsTowardsTheOpenSideAndExits) {
   b.until_not(CorridorPhase::PUSH, 0.5, 0.3, 1.0);
   EXPECT_NEAR(b.r.odom_position_m[0] - x_before, 0.10, 0.015);
   // The push held the first yaw's heading: the residual turn after its closure is gone.
-  EXPECT_NEAR(b.yaw_rad / kDeg, -45.0, 1.5);
+  EXPECT_NEAR(rad_to_deg(b.yaw_rad), -45.0, 1.5);
   b.until_not(CorridorPhase::YAW2, 0.5, 0.3, 1.0);
   ASSERT_EQ(b.s.phase, CorridorPhase::EXIT_WALK);
   b.tick(1.5, 2.0, 0.27);
   b.tick(1.5, 2.0, 0.27);
   b.tick(1.5, 2.0, 0.27);
   EXPECT_EQ(b.s.phase, CorridorPhase::EXIT_WALK);  // a beam still looks down the old leg: not an exit
-  EXPECT_NEAR(b.yaw_rad / kDeg, -90.0, 1.5);       // closed against the entry heading
+  EXPECT_NEAR(rad_to_deg(b.yaw_rad), -90.0, 1.5);  // closed against the entry heading
   b.tick(1.5, 0.27, 0.27);
   b.tick(1.5, 0.27, 0.27);
   EXPECT_EQ(b.s.phase, CorridorPhase::EXIT_WALK);  // in the new leg

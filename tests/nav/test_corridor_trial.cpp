@@ -1,53 +1,25 @@
 // The corridor trial in the simulator on fixed seeds (Section 6.3): the split turn threads the
 // 0.55 m corridor without touching a wall; the in-place baseline from the same approach touches them.
-// With S2D_CORRIDOR_SEEDS=N set it also prints the N-seed figures of both arms (not a check;
-// S2D_CORRIDOR_ROBOT=file swaps the robot description for them).
+// The N-seed figures of both arms are measured by bench_corridor_trial.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
-#include "agent/loop/lockstep.hpp"
-#include "agent/loop/sim_world.hpp"
-#include "agent/loop/trial_options.hpp"
-#include "agent/loop/trial_summary.hpp"
 #include "agent/sim/robot_model.hpp"
 #include "shared/course/course.hpp"
 #include "shared/trace/sub_states.hpp"
+#include "tests/nav/corridor_run.hpp"
 
 namespace s2d {
 namespace {
 
-struct CorridorRun {
-  loop::TrialRecord record;
-  loop::TrialSummary summary;
-};
-
-CorridorRun run_corridor(const std::string& maneuver, std::uint64_t seed) {
-  loop::TrialOptions t;
-  t.kind = "corridor";
-  t.seed = seed;
-  t.maneuver = maneuver;
-  t.course_file = std::string(S2D_ASSETS_DIR) + "/course.json";
-  t.robot_file = std::string(S2D_ASSETS_DIR) + "/robot.json";
-  if (const char* f = std::getenv("S2D_CORRIDOR_ROBOT")) t.robot_file = f;  // figures with another robot file
-  t.base_params_file = std::string(S2D_ASSETS_DIR) + "/params.json";
-  const nav::NavParams params = loop::resolve_params(t);
-  const loop::SimWorld world = loop::load_sim_world(t.course_file, t.kind, t.robot_file);
-  loop::LockstepOptions lo;
-  lo.seed = seed;
-  lo.max_duration_s = loop::default_max_duration_s(t.kind);
-  lo.camera = loop::kind_uses_camera(t.kind);
-  CorridorRun r;
-  r.record = loop::run_lockstep_trial(world, params, lo, t.kind);
-  r.summary = loop::summarize(r.record);
-  return r;
-}
+using test::CorridorRun;
+using test::run_corridor;
 
 TEST(CorridorTrial, SplitTurnCompletesWithoutWallContact) {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
@@ -135,53 +107,6 @@ TEST(CorridorTrial, InPlaceBaselineSometimesTouchesAndStillCompletesWhileSplitSt
   }
   EXPECT_GE(touched_and_completed, 4);  // most get through
   EXPECT_GE(fell, 1);                   // not all
-}
-
-double mean(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / v.size();
-}
-double sd(const std::vector<double>& v) {
-  const double m = mean(v);
-  double s = 0;
-  for (double x : v) s += (x - m) * (x - m);
-  return v.size() > 1 ? std::sqrt(s / (v.size() - 1)) : 0.0;
-}
-
-TEST(CorridorTrial, PrintFigures) {
-  const char* env = std::getenv("S2D_CORRIDOR_SEEDS");
-  if (!env) GTEST_SKIP() << "set S2D_CORRIDOR_SEEDS=N to print the N-seed figures";
-  const int n = std::atoi(env);
-  for (const std::string maneuver : {"split", "inplace"}) {
-    int ok = 0, contact = 0, completed = 0;
-    std::vector<double> time, exit_err, peak;
-    double min_lat = 1e9, max_pen = 0;
-    std::string fails;
-    for (int seed = 1; seed <= n; ++seed) {
-      const CorridorRun r = run_corridor(maneuver, seed);
-      const auto& c = r.summary.corridor;
-      contact += c.wall_contact;
-      completed += c.completed;
-      min_lat = std::min(min_lat, c.min_lateral_range_m);
-      max_pen = std::max(max_pen, c.max_penetration_m);
-      if (r.summary.success) {
-        ++ok;
-        time.push_back(c.corridor_time_s);
-        exit_err.push_back(c.exit_heading_error_deg);
-        peak.push_back(c.peak_heading_deviation_deg);
-      } else {
-        fails += fmt::format(" {}:{}", seed, r.summary.failure_mode);
-      }
-    }
-    std::printf("%s\n",
-                fmt::format("{}: {}/{} success, {} completed, {} wall contact, fails [{} ]; corridor time "
-                            "{:.2f}+-{:.2f} s, exit heading error {:.2f}+-{:.2f} deg, peak deviation "
-                            "{:.2f}+-{:.2f} deg, min lateral {:.3f} m, max penetration {:.4f} m",
-                            maneuver, ok, n, completed, contact, fails, mean(time), sd(time), mean(exit_err),
-                            sd(exit_err), mean(peak), sd(peak), min_lat, max_pen)
-                    .c_str());
-  }
 }
 
 }  // namespace

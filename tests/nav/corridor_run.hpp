@@ -1,0 +1,42 @@
+// One corridor trial in lockstep on the shipped course, robot and parameters (or another robot
+// file): shared by test_corridor_trial and bench_corridor_trial.
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "agent/loop/lockstep.hpp"
+#include "agent/loop/sim_world.hpp"
+#include "agent/loop/trial_options.hpp"
+#include "agent/loop/trial_summary.hpp"
+
+namespace s2d::test {
+
+struct CorridorRun {
+  loop::TrialRecord record;
+  loop::TrialSummary summary;
+};
+
+// `robot_file`: empty for the shipped assets/robot.json.
+inline CorridorRun run_corridor(const std::string& maneuver, std::uint64_t seed,
+                               const std::string& robot_file = "") {
+  loop::TrialOptions t;
+  t.kind = "corridor";
+  t.seed = seed;
+  t.maneuver = maneuver;
+  t.course_file = std::string(S2D_ASSETS_DIR) + "/course.json";
+  t.robot_file = std::string(S2D_ASSETS_DIR) + "/robot.json";
+  if (!robot_file.empty()) t.robot_file = robot_file;
+  t.base_params_file = std::string(S2D_ASSETS_DIR) + "/params.json";
+  const nav::NavParams params = loop::resolve_params(t);
+  const loop::SimWorld world = loop::load_sim_world(t.course_file, t.kind, t.robot_file);
+  loop::LockstepOptions lo;
+  lo.seed = seed;
+  lo.max_duration_s = loop::default_max_duration_s(t.kind);
+  lo.camera = loop::kind_uses_camera(t.kind);
+  CorridorRun r;
+  r.record = loop::run_lockstep_trial(world, params, lo, t.kind);
+  r.summary = loop::summarize(r.record);
+  return r;
+}
+
+}  // namespace s2d::test
