@@ -18,8 +18,10 @@ function(s2d_add_test name)
   if(T_SERIAL)
     set(serial RUN_SERIAL TRUE)  # real-time tests: no other ctest test competes for the cores
   endif()
+  # ${serial} before ENVIRONMENT: with an ENV of its own, ENVIRONMENT's list reaches set_tests_properties
+  # as separate words, and whatever follows it is lost.
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
-    PROPERTIES TIMEOUT ${T_TIMEOUT} ENVIRONMENT "S2D_ASSETS=${S2D_ASSETS_DIR};${T_ENV}" ${serial})
+    PROPERTIES TIMEOUT ${T_TIMEOUT} ${serial} ENVIRONMENT "S2D_ASSETS=${S2D_ASSETS_DIR};${T_ENV}")
 endfunction()
 
 file(GLOB _suites LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
