@@ -1,4 +1,4 @@
-// `s2d report`: the paper's Tables 5-8 and their tests from a trial store (console/campaign/README.md).
+// `s2d report`: the paper's Tables 5-8 and their tests from a trial store (console/report/README.md).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>

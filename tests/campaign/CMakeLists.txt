@@ -1,5 +1,6 @@
-# Campaigns and the report (console/campaign, console/report): presets, seeds and order, a small campaign recorded into a
-# scratch store and reported, and the `s2d campaign run` / `s2d report` command lines.
+# Campaigns and the report (console/campaign, console/report): presets, seeds and order, a small
+# campaign recorded into a scratch store and reported, and the `s2d campaign run` / `s2d report` command
+# lines.
 if(TARGET s2d_campaign AND TARGET s2d_report AND TARGET s2d)
   s2d_add_test(test_campaign
     SOURCES test_plan.cpp test_campaign.cpp test_campaign_cli.cpp
