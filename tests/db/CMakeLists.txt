@@ -18,11 +18,9 @@ target_compile_definitions(test_db PRIVATE S2D_CRASH_CHILD="$<TARGET_FILE:db_cra
 add_dependencies(test_db db_crash_child)
 
 # The `s2d db ...` commands, run as a user would: exit codes and one-line errors.
-if(TARGET s2d)
-  s2d_add_test(test_db_cli SOURCES test_db_cli.cpp LIBS s2d_db nlohmann_json::nlohmann_json)
-  target_compile_definitions(test_db_cli PRIVATE S2D_CLI="$<TARGET_FILE:s2d>")
-  add_dependencies(test_db_cli s2d)
-endif()
+s2d_add_test(test_db_cli SOURCES test_db_cli.cpp LIBS s2d_db nlohmann_json::nlohmann_json)
+target_compile_definitions(test_db_cli PRIVATE S2D_CLI="$<TARGET_FILE:s2d>")
+add_dependencies(test_db_cli s2d)
 
 if(S2D_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
