@@ -11,7 +11,7 @@
 #include "console/campaign/campaign_cells.hpp"
 #include "console/campaign/campaign_runner.hpp"
 #include "console/cli/cli_util.hpp"
-#include "db/wall_clock.hpp"
+#include "db/store/wall_clock.hpp"
 
 namespace s2d::cli {
 namespace {
@@ -72,7 +72,7 @@ void run(const CampaignOptions& o) {
                 r.prediction->hash.c_str());
 }
 
-const CommandRegistration reg(50, [](CLI::App& app) {
+const CommandRegistration reg(50, [](CLI::App& app, CommandResult&) {
   auto* c = app.add_subcommand("campaign", "Campaigns of simulated trials recorded into the trial store");
   c->require_subcommand(1);
   auto o = std::make_shared<CampaignOptions>();

@@ -1,13 +1,13 @@
-// `s2d report`: the paper's Tables 5-8 and their tests from a trial store (console/campaign/README.md).
+// `s2d report`: the paper's Tables 5-8 and their tests from a trial store (console/report/README.md).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
 #include <optional>
 
-#include "console/campaign/report.hpp"
-#include "console/campaign/report_output.hpp"
+#include "console/report/report.hpp"
+#include "console/report/report_output.hpp"
 #include "console/cli/cli_util.hpp"
-#include "db/trial_store.hpp"
+#include "db/store/trial_store.hpp"
 
 namespace s2d::cli {
 namespace {
@@ -28,7 +28,7 @@ void run(const ReportOptions& o) {
     std::fputs(campaign::format_report_text(r).c_str(), stdout);
 }
 
-const CommandRegistration reg(55, [](CLI::App& app) {
+const CommandRegistration reg(55, [](CLI::App& app, CommandResult&) {
   auto o = std::make_shared<ReportOptions>();
   auto* c =
       app.add_subcommand("report", "The paper's Tables 5-8, the H1-H3 tests and kappa from a trial store");
