@@ -79,7 +79,7 @@ void run(const ParamsOptions& o) {
   if (robot) print_text(sim::robot_param_list(), "Simulated robot (assets/robot.json, s2d run --robot-file)");
 }
 
-const CommandRegistration reg(32, [](CLI::App& app) {
+const CommandRegistration kParams(32, [](CLI::App& app, CommandResult&) {
   auto o = std::make_shared<ParamsOptions>();
   auto* c = app.add_subcommand("params", "List every parameter: name, unit, default, valid range, meaning");
   c->add_flag("--list", o->list, "List the declared parameters");
