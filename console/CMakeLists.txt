@@ -1,6 +1,10 @@
-# console/: the batch CLI `s2d` (and, later, the operator console). May use agent/, db/, shared/.
+# console/: the batch CLI `s2d` and the operator console `s2d-console`. May use agent/, db/, shared/.
 add_subdirectory(campaign)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dds/CMakeLists.txt)
   add_subdirectory(dds)
 endif()
 add_subdirectory(cli)
+# s2d-console: plot engine, data model, application
+add_subdirectory(plot)
+add_subdirectory(model)
+add_subdirectory(app)

@@ -1,0 +1,248 @@
+// The frame: menu bar, trial browser, the layout's columns of panels, status line.
+#include <fmt/format.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstring>
+
+#include "console/app/actions.hpp"
+#include "console/app/panels.hpp"
+#include "shared/core/error.hpp"
+
+namespace s2d::console {
+
+using plot::rgb;
+
+namespace {
+
+plot::Color event_color(const std::string& kind) {
+  if (kind == "arrival") return rgb(255, 60, 60);
+  if (kind == "transition") return rgb(200, 200, 200);
+  if (kind == "sub_transition") return rgb(120, 120, 140);
+  if (kind == "fall" || kind == "aborted" || kind == "watchdog") return rgb(255, 80, 0);
+  if (kind == "contact_begin" || kind == "contact_end") return rgb(230, 80, 200);
+  if (kind == "stumble") return rgb(255, 160, 0);
+  if (kind == "lost_line" || kind == "line_recovered") return rgb(60, 210, 200);
+  return rgb(160, 160, 160);
+}
+
+char g_save_name[64] = "my_layout";
+
+void draw_menu(AppState& s) {
+  if (!ImGui::BeginMenuBar()) return;
+  if (ImGui::BeginMenu("Trial")) {
+    if (ImGui::MenuItem("Refresh trial list")) refresh_trials(s);
+    if (ImGui::MenuItem("Fit whole trial", "F")) fit(s);
+    if (ImGui::MenuItem("Clear cursor B", nullptr, false, s.cursor2_t.has_value())) set_cursor2(s, std::nullopt);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit")) quit(s);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Layout")) {
+    for (const auto& [name, l] : s.layouts)
+      if (ImGui::MenuItem(name.c_str(), nullptr, s.layout.name == name)) set_layout(s, name);
+    ImGui::Separator();
+    ImGui::InputText("##savename", g_save_name, sizeof g_save_name);
+    ImGui::SameLine();
+    if (ImGui::Button("Save as")) save_layout(s, g_save_name);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Panels")) {
+    for (auto& col : s.layout.columns)
+      for (auto& p : col.panels) {
+        bool v = p.visible;
+        if (ImGui::Checkbox(p.id.c_str(), &v)) set_panel_visible(s, p.id, v);
+      }
+    ImGui::EndMenu();
+  }
+  ImGui::TextDisabled("  drag: pan   wheel: zoom   right-drag: box zoom   click: cursor A   shift/right-click: cursor B   "
+                      "double-click: fit");
+  ImGui::EndMenuBar();
+}
+
+void draw_status(AppState& s) {
+  std::string left;
+  if (s.source) {
+    const TrialData& d = s.source->data();
+    left = fmt::format("trial {}  {}  ", d.info.id, d.info.kind);
+    if (!s.source->complete())
+      left += fmt::format("loading {}/{} telemetry rows  ", d.telemetry.ready(), d.telemetry.capacity());
+    else
+      left += fmt::format("{} telemetry, {} truth, {} events, {} frames  ", d.telemetry.ready(), d.truth.ready(),
+                          d.events.size(), d.frame_t_s.size());
+  }
+  left += fmt::format("view {:.3f}..{:.3f} s", s.view.min, s.view.max);
+  if (s.cursor_t) left += fmt::format("  A {:.3f} s", *s.cursor_t);
+  if (s.cursor2_t) left += fmt::format("  B {:.3f} s", *s.cursor2_t);
+  if (s.cursor_t && s.cursor2_t) left += fmt::format("  dt {:.3f} s", *s.cursor2_t - *s.cursor_t);
+  left += fmt::format("  layout {}", s.layout.name);
+  ImGui::TextUnformatted(left.c_str());
+  if (!s.status.empty()) {
+    ImGui::SameLine();
+    ImGui::TextColored(s.status_error ? ImVec4(1, 0.35f, 0.35f, 1) : ImVec4(0.6f, 0.8f, 0.6f, 1), "  %s",
+                       s.status.c_str());
+  }
+}
+
+void handle_keys(AppState& s) {
+  if (ImGui::GetIO().WantTextInput) return;
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) pan(s, -0.1 * s.view.span());
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) pan(s, 0.1 * s.view.span());
+  if (ImGui::IsKeyPressed('F')) fit(s);
+}
+
+}  // namespace
+
+void apply_console_style() {
+  ImGui::StyleColorsDark();
+  ImGuiStyle& st = ImGui::GetStyle();
+  st.WindowRounding = 0;
+  st.WindowPadding = ImVec2(4, 4);
+  st.ItemSpacing = ImVec2(4, 3);
+  st.CellPadding = ImVec2(3, 1);
+  st.Colors[ImGuiCol_WindowBg] = ImVec4(0.08f, 0.085f, 0.1f, 1);
+  st.Colors[ImGuiCol_ChildBg] = ImVec4(0.08f, 0.085f, 0.1f, 1);
+}
+
+void draw_frame(AppState& s, const UiServices& services) {
+  s.report.plots.clear();
+  s.report.panels.clear();
+  ++s.report.frame;
+  on_frame(s);
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(io.DisplaySize);
+  ImGui::Begin("s2d-console", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_MenuBar |
+                   ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoScrollWithMouse);
+  try {
+    draw_menu(s);
+    handle_keys(s);
+    const float status_h = ImGui::GetTextLineHeightWithSpacing() + 2;
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const float body_h = avail.y - status_h;
+    float x_left = 0;
+    if (s.layout.browser) {
+      const float bw = std::min(390.0f, avail.x * 0.3f);
+      ImGui::BeginChild("browser", ImVec2(bw, body_h), true);
+      draw_browser(s, bw - 8, body_h - 8);
+      ImGui::EndChild();
+      ImGui::SameLine();
+      x_left = bw + ImGui::GetStyle().ItemSpacing.x;
+    }
+    PanelContext c{s, services, s.source ? &s.source->data() : nullptr, {}};
+    if (c.data && c.data->events_ready.load(std::memory_order_acquire))
+      for (const auto& e : c.data->events)
+        c.events.push_back({e.t_s, e.kind, e.detail, event_color(e.kind)});
+    double total_w = 0;
+    for (const auto& col : s.layout.columns) total_w += col.width;
+    const float panels_w = avail.x - x_left;
+    const float spacing = ImGui::GetStyle().ItemSpacing.x;
+    for (std::size_t ci = 0; ci < s.layout.columns.size(); ++ci) {
+      const auto& col = s.layout.columns[ci];
+      const float cw = static_cast<float>(col.width / total_w) * (panels_w - spacing * (s.layout.columns.size() - 1));
+      if (ci > 0) ImGui::SameLine();
+      ImGui::BeginChild(fmt::format("col{}", ci).c_str(), ImVec2(cw, body_h), false,
+                        ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+      double weights = 0;
+      int shown = 0;
+      for (const auto& p : col.panels)
+        if (p.visible) weights += p.weight, ++shown;
+      const float ph_total = body_h - ImGui::GetStyle().ItemSpacing.y * std::max(0, shown - 1);
+      for (const auto& p : col.panels) {
+        if (!p.visible) continue;
+        const float ph = std::floor(static_cast<float>(p.weight / weights) * ph_total);
+        ImGui::BeginChild(p.id.c_str(), ImVec2(cw, ph), false, ImGuiWindowFlags_NoScrollbar |
+                                                                   ImGuiWindowFlags_NoScrollWithMouse);
+        draw_panel(c, p, cw, ph);
+        ImGui::EndChild();
+      }
+      ImGui::EndChild();
+    }
+    draw_status(s);
+  } catch (const std::exception& e) {  // an action the user triggered could not be done
+    s.status = e.what();
+    s.status_error = true;
+  }
+  ImGui::End();
+}
+
+void draw_browser(AppState& s, float width, float height) {
+  (void)width;
+  ImGui::Text("Trials in %s", s.db_path.c_str());
+  TrialFilter f = s.filter;
+  bool changed = false;
+  const auto combo = [&](const char* label, std::string& v, const std::vector<std::string>& options) {
+    ImGui::SetNextItemWidth(110);
+    if (ImGui::BeginCombo(label, v.empty() ? "any" : v.c_str())) {
+      if (ImGui::Selectable("any", v.empty())) v.clear(), changed = true;
+      for (const auto& o : options)
+        if (ImGui::Selectable(o.c_str(), v == o)) v = o, changed = true;
+      ImGui::EndCombo();
+    }
+  };
+  std::vector<std::string> campaigns, kinds{"stair", "corridor", "line", "e2e"};
+  for (const auto& r : s.trials)
+    if (!r.info.campaign.empty() && std::find(campaigns.begin(), campaigns.end(), r.info.campaign) == campaigns.end())
+      campaigns.push_back(r.info.campaign);
+  combo("campaign", f.campaign, campaigns);
+  ImGui::SameLine();
+  combo("kind", f.kind, kinds);
+  combo("cadence", f.cadence, {"settle", "continuous"});
+  ImGui::SameLine();
+  combo("status", f.status, {"running", "finished", "aborted", "interrupted"});
+  combo("label src", f.label_source, {std::begin(db::kLabelSources), std::end(db::kLabelSources)});
+  ImGui::SameLine();
+  char outcome[32];
+  std::snprintf(outcome, sizeof outcome, "%s", f.label_outcome.c_str());
+  ImGui::SetNextItemWidth(110);
+  if (ImGui::InputText("outcome", outcome, sizeof outcome)) f.label_outcome = outcome, changed = true;
+  double rate = f.rate_hz.value_or(0);
+  ImGui::SetNextItemWidth(110);
+  if (ImGui::InputDouble("Hz (0 any)", &rate, 0, 0, "%g")) f.rate_hz = rate > 0 ? std::optional<double>(rate) : std::nullopt, changed = true;
+  ImGui::SameLine();
+  int seed = static_cast<int>(f.seed.value_or(-1));
+  ImGui::SetNextItemWidth(110);
+  if (ImGui::InputInt("seed (-1 any)", &seed, 0)) f.seed = seed >= 0 ? std::optional<std::int64_t>(seed) : std::nullopt, changed = true;
+  if (changed) set_filter(s, f);
+
+  const std::vector<std::size_t> rows = browse(s.trials, s.filter, s.sort, s.sort_ascending);
+  ImGui::Text("%zu of %zu trials", rows.size(), s.trials.size());
+  const ImGuiTableFlags flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_ScrollX | ImGuiTableFlags_RowBg |
+                                ImGuiTableFlags_Sortable | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_Resizable;
+  const float table_h = std::max(50.0f, height - ImGui::GetCursorPosY());
+  if (!ImGui::BeginTable("trials", 10, flags, ImVec2(0, table_h))) return;
+  ImGui::TableSetupScrollFreeze(1, 1);
+  const char* heads[] = {"id", "campaign", "kind", "cadence", "rate", "seed", "status", "trace", "truth", "operator"};
+  for (int i = 0; i < 10; ++i)
+    ImGui::TableSetupColumn(heads[i], i == 0 ? (ImGuiTableColumnFlags_DefaultSort | ImGuiTableColumnFlags_PreferSortDescending) : 0, 0.0f, static_cast<ImGuiID>(i));
+  ImGui::TableHeadersRow();
+  if (ImGuiTableSortSpecs* spec = ImGui::TableGetSortSpecs(); spec && spec->SpecsDirty && spec->SpecsCount > 0) {
+    set_sort(s, static_cast<SortKey>(spec->Specs[0].ColumnUserID),
+             spec->Specs[0].SortDirection == ImGuiSortDirection_Ascending);
+    spec->SpecsDirty = false;
+  }
+  for (const std::size_t i : rows) {
+    const TrialRow& r = s.trials[i];
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    char id[32];
+    std::snprintf(id, sizeof id, "%lld", static_cast<long long>(r.info.id));
+    if (ImGui::Selectable(id, s.selected_trial == r.info.id, ImGuiSelectableFlags_SpanAllColumns))
+      select_trial(s, r.info.id);
+    const std::string rate_s = r.rate_hz ? fmt::format("{:g}", *r.rate_hz) : "";
+    const std::string seed_s = fmt::format("{}", r.info.seed);
+    const std::string cells[] = {r.info.campaign,         r.info.kind,
+                                 r.cadence,               rate_s,
+                                 seed_s,                  db::to_string(r.info.status),
+                                 r.label("trace_criterion"), r.label("ground_truth"),
+                                 r.label("operator")};
+    for (const auto& cell : cells) {
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(cell.c_str());
+    }
+  }
+  ImGui::EndTable();
+}
+
+}  // namespace s2d::console

@@ -1,0 +1,41 @@
+// --headless: the same frame as the window, into an offscreen framebuffer (EGL surfaceless), then
+// PNG files. A script runs on simulated time: frame k is at k/60 s, so a run is repeatable.
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "console/app/actions.hpp"
+#include "console/app/gl_render.hpp"
+#include "console/app/run_modes.hpp"
+
+namespace s2d::console {
+
+namespace {
+constexpr double kFrameDt_s = 1.0 / 60.0;
+constexpr int kSettleFrames = 3;  // ImGui sizes windows and tables over its first frames
+constexpr int kMaxFrames = 60 * 60 * 10;  // a script longer than 10 simulated minutes is refused
+}  // namespace
+
+int run_headless(AppState& s, const ConsoleOptions& o, std::optional<ScriptRunner> script) {
+  HeadlessRenderer r(o.width, o.height);
+  const auto shot = [&](const std::string& path) {
+    wait_loaded(s);
+    for (int i = 0; i < kSettleFrames; ++i) r.frame(s, kFrameDt_s);
+    write_png(r.pixels(), path);
+    std::cout << "s2d-console: wrote " << path << "\n";
+  };
+  if (!script) {
+    shot(o.screenshot);
+    return 0;
+  }
+  for (int frame = 0; !s.quit && !script->done(); ++frame) {
+    if (frame > kMaxFrames) throw std::runtime_error("--actions: the script runs past 10 minutes");
+    script->run_due(s, frame * kFrameDt_s, shot);
+    if (s.quit) break;
+    r.frame(s, kFrameDt_s);
+  }
+  if (!o.screenshot.empty()) shot(o.screenshot);
+  return 0;
+}
+
+}  // namespace s2d::console

@@ -1,0 +1,87 @@
+#include "console/app/options.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include "console/app/layout.hpp"
+
+namespace s2d::console {
+
+void parse_size(const std::string& s, int& w, int& h) {
+  const auto x = s.find('x');
+  const auto bad = [&] { return std::invalid_argument(fmt::format("--size: '{}' is not WxH (e.g. 1600x900)", s)); };
+  if (x == std::string::npos) throw bad();
+  const auto num = [&](std::string_view v, int& out) {
+    const auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
+    if (ec != std::errc() || p != v.data() + v.size()) throw bad();
+  };
+  num(std::string_view(s).substr(0, x), w);
+  num(std::string_view(s).substr(x + 1), h);
+  if (w < 200 || h < 200 || w > 8192 || h > 8192)
+    throw std::invalid_argument(fmt::format("--size: {}x{} is outside 200x200 .. 8192x8192", w, h));
+}
+
+std::optional<ConsoleOptions> parse_options(int argc, char** argv) {
+  ConsoleOptions o;
+  CLI::App app{"s2d-console: the operator console (recorded trials; headless screenshots; scripted actions)"};
+  std::string size, at;
+  std::int64_t trial = -1;
+  app.add_option("--db", o.db, "Trial store (SQLite file, created if missing)");
+  app.add_flag("--headless", o.headless, "Render without a display (EGL surfaceless) and exit");
+  app.add_option("--screenshot", o.screenshot, "Headless: write the frame to this PNG");
+  app.add_option("--size", size, "Frame size WxH (default 1600x900)");
+  app.add_option("--trial", trial, "Open this trial");
+  app.add_option("--at", at, "Cursor A at this trial time, s");
+  app.add_option("--layout", o.layout, "Layout name (default: the trial kind's)");
+  app.add_option("--layout-dir", o.layout_dir, "Layout folder (default: assets/layouts)");
+  app.add_option("--actions", o.actions, "Run this timed script of UI actions");
+  app.add_flag("--bench", o.bench, "Benchmark: synthetic trial, open time, panning frame rate, memory");
+  app.add_option("--bench-minutes", o.bench_minutes, "Benchmark trial length, minutes (default 10)");
+  app.add_option("--bench-rate", o.bench_rate_hz, "Benchmark telemetry rate, Hz (default 500)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    return std::nullopt;
+  } catch (const CLI::ParseError& e) {
+    throw std::invalid_argument(e.what());
+  }
+  if (!size.empty()) parse_size(size, o.width, o.height);
+  if (!at.empty()) {
+    double t = 0;
+    const auto [p, ec] = std::from_chars(at.data(), at.data() + at.size(), t);
+    if (ec != std::errc() || p != at.data() + at.size() || !std::isfinite(t))
+      throw std::invalid_argument(fmt::format("--at: '{}' is not a time in seconds", at));
+    o.at_s = t;
+  }
+  if (app.count("--trial")) {
+    if (trial < 1) throw std::invalid_argument(fmt::format("--trial: {} is not a trial id (ids start at 1)", trial));
+    o.trial = trial;
+  }
+  if (o.layout_dir.empty()) o.layout_dir = default_layout_dir();
+  if (o.bench) {
+    if (!(o.bench_minutes > 0 && o.bench_minutes <= 120))
+      throw std::invalid_argument(fmt::format("--bench-minutes: {} is outside (0, 120]", o.bench_minutes));
+    if (!(o.bench_rate_hz >= 1 && o.bench_rate_hz <= 2000))
+      throw std::invalid_argument(fmt::format("--bench-rate: {} is outside [1, 2000]", o.bench_rate_hz));
+    return o;
+  }
+  if (o.db.empty()) throw std::invalid_argument("--db: required (the trial store to open; created if missing)");
+  if (!o.screenshot.empty() && !o.headless)
+    throw std::invalid_argument("--screenshot: needs --headless (in a window, use an actions file's 'screenshot')");
+  if (o.headless && o.screenshot.empty() && o.actions.empty())
+    throw std::invalid_argument("--headless: give --screenshot OUT.png or --actions FILE (nothing to do otherwise)");
+  if (!o.screenshot.empty() && !o.screenshot.ends_with(".png"))
+    throw std::invalid_argument(fmt::format("--screenshot: '{}' must end in .png", o.screenshot));
+  if (o.at_s && !o.trial) throw std::invalid_argument("--at: needs --trial (the trial whose time it is)");
+  if (!o.actions.empty() && !std::filesystem::is_regular_file(o.actions))
+    throw std::invalid_argument(fmt::format("--actions: '{}' is not a readable file", o.actions));
+  return o;
+}
+
+}  // namespace s2d::console

@@ -1,0 +1,16 @@
+// The three ways s2d-console runs: a window (GLFW), one headless frame or script (EGL), the benchmark.
+#pragma once
+#include <optional>
+
+#include "console/app/app_state.hpp"
+#include "console/app/options.hpp"
+#include "console/app/script.hpp"
+
+namespace s2d::console {
+
+// Each returns the process exit code.
+int run_window(AppState& s, const ConsoleOptions& o, std::optional<ScriptRunner> script);
+int run_headless(AppState& s, const ConsoleOptions& o, std::optional<ScriptRunner> script);
+int run_bench(const ConsoleOptions& o);
+
+}  // namespace s2d::console

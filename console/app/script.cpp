@@ -1,0 +1,201 @@
+#include "console/app/script.hpp"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "console/app/actions.hpp"
+#include "shared/core/error.hpp"
+
+namespace s2d::console {
+namespace {
+
+struct VerbRule {
+  std::set<std::string> required, optional;
+  bool word = false;        // takes a positional argument
+  bool word_optional = false;
+};
+
+const std::map<std::string, VerbRule>& rules() {
+  static const std::map<std::string, VerbRule> r{
+      {"select", {{"trial"}, {}}},
+      {"cursor", {{"t"}, {}}},
+      {"cursor2", {{}, {"t"}, true, true}},
+      {"zoom", {{"t0", "t1"}, {}}},
+      {"pan", {{"dt"}, {}}},
+      {"fit", {{}, {}}},
+      {"layout", {{}, {}, true}},
+      {"save-layout", {{}, {}, true}},
+      {"panel-y", {{"panel"}, {"min", "max"}, true, true}},
+      {"panel", {{"panel", "visible"}, {}}},
+      {"filter", {{}, {"campaign", "kind", "cadence", "status", "rate", "seed", "source", "outcome"}}},
+      {"sort", {{"by"}, {"order"}}},
+      {"screenshot", {{}, {}, true}},
+      {"wait", {{}, {}}},
+      {"quit", {{}, {}}},
+  };
+  return r;
+}
+
+double number(const std::string& where, const std::string& key, const std::string& v) {
+  double d = 0;
+  const auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), d);
+  if (ec != std::errc() || p != v.data() + v.size() || !std::isfinite(d))
+    throw ConfigError(fmt::format("{}: {}: '{}' is not a number", where, key, v));
+  return d;
+}
+
+std::int64_t integer(const std::string& where, const std::string& key, const std::string& v) {
+  std::int64_t i = 0;
+  const auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), i);
+  if (ec != std::errc() || p != v.data() + v.size()) throw ConfigError(fmt::format("{}: {}: '{}' is not an integer", where, key, v));
+  return i;
+}
+
+void check_values(const ScriptStep& s) {
+  const auto& w = s.where;
+  for (const auto& [k, v] : s.args) {
+    if (k == "t" || k == "t0" || k == "t1" || k == "dt" || k == "min" || k == "max" || k == "rate") number(w, k, v);
+    if (k == "trial" || k == "seed") {
+      if (integer(w, k, v) < 0) throw ConfigError(fmt::format("{}: {}: must be >= 0, found {}", w, k, v));
+    }
+    if (k == "visible" && v != "true" && v != "false")
+      throw ConfigError(fmt::format("{}: visible: expected true or false, found '{}'", w, v));
+    if (k == "order" && v != "asc" && v != "desc")
+      throw ConfigError(fmt::format("{}: order: expected asc or desc, found '{}'", w, v));
+    if (k == "by" && !parse_sort_key(v)) {
+      std::string keys;
+      for (const auto& n : sort_key_names()) keys += (keys.empty() ? "" : " | ") + n;
+      throw ConfigError(fmt::format("{}: by: unknown sort key '{}' ({})", w, v, keys));
+    }
+  }
+  if (s.verb == "zoom" && !(number(w, "t1", s.args.at("t1")) > number(w, "t0", s.args.at("t0"))))
+    throw ConfigError(fmt::format("{}: t1: must be greater than t0", w));
+  if (s.verb == "cursor2" && s.word.empty() == !s.args.count("t"))
+    throw ConfigError(fmt::format("{}: cursor2: give either t=T or off", w));
+  if (s.verb == "cursor2" && !s.word.empty() && s.word != "off")
+    throw ConfigError(fmt::format("{}: cursor2: unknown argument '{}' (t=T or off)", w, s.word));
+  if (s.verb == "panel-y") {
+    const bool range = s.args.count("min") && s.args.count("max");
+    if (s.word == "auto" ? (s.args.count("min") || s.args.count("max")) : (!range || !s.word.empty()))
+      throw ConfigError(fmt::format("{}: panel-y: give min=LO max=HI, or auto", w));
+  }
+  if (s.verb == "screenshot" && !s.word.ends_with(".png"))
+    throw ConfigError(fmt::format("{}: screenshot: the file '{}' must end in .png", w, s.word));
+}
+
+}  // namespace
+
+std::vector<ScriptStep> parse_script(const std::string& text, const std::string& file) {
+  std::vector<ScriptStep> out;
+  std::istringstream in(text);
+  std::string line;
+  int n = 0;
+  double last_at = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    std::istringstream ws(line);
+    std::vector<std::string> tok;
+    for (std::string t; ws >> t;) tok.push_back(t);
+    if (tok.empty()) continue;
+    ScriptStep s;
+    s.where = fmt::format("{}:{}", file, n);
+    if (tok[0] != "at" || tok.size() < 3)
+      throw ConfigError(fmt::format("{}: expected 'at T_S ACTION [key=value ...]', found '{}'", s.where, line));
+    s.at_s = number(s.where, "at", tok[1]);
+    if (s.at_s < 0) throw ConfigError(fmt::format("{}: at: time {} is negative", s.where, tok[1]));
+    if (s.at_s < last_at)
+      throw ConfigError(fmt::format("{}: at: {} s is before the previous line's {} s (lines run in time order)",
+                                    s.where, s.at_s, last_at));
+    last_at = s.at_s;
+    s.verb = tok[2];
+    if (s.verb == "start" || s.verb == "estop" || s.verb == "clear")
+      throw ConfigError(fmt::format("{}: {}: needs --domain (the live console, which this build does not have yet)",
+                                    s.where, s.verb));
+    const auto rule = rules().find(s.verb);
+    if (rule == rules().end()) {
+      std::string verbs;
+      for (const auto& [v, r] : rules()) verbs += (verbs.empty() ? "" : ", ") + v;
+      throw ConfigError(fmt::format("{}: unknown action '{}' (known: {})", s.where, s.verb, verbs));
+    }
+    for (std::size_t i = 3; i < tok.size(); ++i) {
+      const auto eq = tok[i].find('=');
+      if (eq == std::string::npos) {
+        if (!rule->second.word || !s.word.empty())
+          throw ConfigError(fmt::format("{}: {}: unexpected argument '{}' (expected key=value)", s.where, s.verb, tok[i]));
+        s.word = tok[i];
+        continue;
+      }
+      const std::string k = tok[i].substr(0, eq), v = tok[i].substr(eq + 1);
+      if (!rule->second.required.count(k) && !rule->second.optional.count(k))
+        throw ConfigError(fmt::format("{}: {}: unknown field '{}'", s.where, s.verb, k));
+      if (v.empty()) throw ConfigError(fmt::format("{}: {}: empty value", s.where, k));
+      if (!s.args.emplace(k, v).second) throw ConfigError(fmt::format("{}: {}: given twice", s.where, k));
+    }
+    for (const auto& k : rule->second.required)
+      if (!s.args.count(k)) throw ConfigError(fmt::format("{}: {}: missing field '{}'", s.where, s.verb, k));
+    if (rule->second.word && !rule->second.word_optional && s.word.empty())
+      throw ConfigError(fmt::format("{}: {}: missing its argument", s.where, s.verb));
+    check_values(s);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::vector<ScriptStep> load_script(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(fmt::format("{}: cannot read the actions file", path));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_script(ss.str(), path);
+}
+
+void run_step(AppState& s, const ScriptStep& st, const ScriptRunner::Screenshot& shot) {
+  const auto num = [&](const char* k) { return number(st.where, k, st.args.at(k)); };
+  try {
+    if (st.verb == "select") select_trial(s, integer(st.where, "trial", st.args.at("trial")));
+    else if (st.verb == "cursor") set_cursor(s, num("t"));
+    else if (st.verb == "cursor2") set_cursor2(s, st.word == "off" ? std::nullopt : std::optional<double>(num("t")));
+    else if (st.verb == "zoom") zoom(s, num("t0"), num("t1"));
+    else if (st.verb == "pan") pan(s, num("dt"));
+    else if (st.verb == "fit") { wait_loaded(s); fit(s); }
+    else if (st.verb == "layout") set_layout(s, st.word);
+    else if (st.verb == "save-layout") save_layout(s, st.word);
+    else if (st.verb == "panel-y") {
+      if (st.word == "auto") set_panel_auto(s, st.args.at("panel"));
+      else set_panel_y(s, st.args.at("panel"), num("min"), num("max"));
+    } else if (st.verb == "panel") set_panel_visible(s, st.args.at("panel"), st.args.at("visible") == "true");
+    else if (st.verb == "filter") {
+      TrialFilter f;
+      const auto get = [&](const char* k) { return st.args.count(k) ? st.args.at(k) : std::string(); };
+      f.campaign = get("campaign"), f.kind = get("kind"), f.cadence = get("cadence"), f.status = get("status");
+      f.label_source = get("source"), f.label_outcome = get("outcome");
+      if (st.args.count("rate")) f.rate_hz = num("rate");
+      if (st.args.count("seed")) f.seed = integer(st.where, "seed", st.args.at("seed"));
+      set_filter(s, f);
+    } else if (st.verb == "sort") {
+      set_sort(s, *parse_sort_key(st.args.at("by")), !st.args.count("order") || st.args.at("order") == "asc");
+    } else if (st.verb == "screenshot") {
+      wait_loaded(s);
+      shot(st.word);
+    } else if (st.verb == "wait") wait_loaded(s);
+    else if (st.verb == "quit") quit(s);
+  } catch (const ConfigError& e) {
+    throw ConfigError(fmt::format("{}: {}", st.where, e.what()));
+  }
+}
+
+void ScriptRunner::run_due(AppState& s, double now_s, const Screenshot& shot) {
+  while (next_ < steps_.size() && steps_[next_].at_s <= now_s) {
+    const ScriptStep& st = steps_[next_++];
+    run_step(s, st, shot);
+    if (s.quit) return;
+  }
+}
+
+}  // namespace s2d::console

@@ -1,0 +1,88 @@
+// The window: GLFW + OpenGL 3.3 core + ImGui's GLFW/OpenGL3 backends, throttled to 60 frames/s
+// (swap intervals do nothing under Xvfb). A script runs on the wall clock.
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <fmt/format.h>
+#include <imgui.h>
+
+#include <chrono>
+#include <iostream>
+#include <thread>
+
+#include "console/app/actions.hpp"
+#include "console/app/gl_render.hpp"
+#include "console/app/run_modes.hpp"
+
+namespace s2d::console {
+
+int run_window(AppState& s, const ConsoleOptions& o, std::optional<ScriptRunner> script) {
+  if (!glfwInit())
+    throw std::runtime_error("cannot open a window (no display?); use --headless --screenshot OUT.png");
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  GLFWwindow* win = glfwCreateWindow(o.width, o.height, "s2d-console", nullptr, nullptr);
+  if (!win) {
+    glfwTerminate();
+    throw std::runtime_error("cannot create a GL 3.3 core window");
+  }
+  glfwMakeContextCurrent(win);
+  glfwSwapInterval(1);
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;
+  apply_console_style();
+  ImGui_ImplGlfw_InitForOpenGL(win, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  {
+    RoiTexture roi;
+    UiServices services{[&](const RoiImage& img) { return roi.get(img); }};
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    auto next = t0;
+    bool shot_pending = false;
+    std::string shot_path;
+    while (!glfwWindowShouldClose(win) && !s.quit) {
+      glfwPollEvents();
+      if (script) {
+        const double now = std::chrono::duration<double>(Clock::now() - t0).count();
+        script->run_due(s, now, [&](const std::string& path) {
+          shot_pending = true;  // taken after this frame is drawn
+          shot_path = path;
+        });
+      }
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      draw_frame(s, services);
+      ImGui::Render();
+      int fw = 0, fh = 0;
+      glfwGetFramebufferSize(win, &fw, &fh);
+      glViewport(0, 0, fw, fh);
+      glClearColor(0.05f, 0.05f, 0.06f, 1);
+      glClear(GL_COLOR_BUFFER_BIT);
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      if (shot_pending) {
+        write_png(read_pixels(fw, fh), shot_path);
+        std::cout << "s2d-console: wrote " << shot_path << "\n";
+        shot_pending = false;
+      }
+      glfwSwapBuffers(win);
+      next += std::chrono::microseconds(16667);
+      const auto now = Clock::now();
+      if (next > now)
+        std::this_thread::sleep_until(next);
+      else
+        next = now;
+    }
+  }
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(win);
+  glfwTerminate();
+  return 0;
+}
+
+}  // namespace s2d::console

@@ -1,0 +1,174 @@
+// RecordedSource: a loader thread reads the trial in time windows (so the plots fill in while it
+// loads and the transient sample structs stay small) into the preallocated columns.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <thread>
+
+#include "console/model/trial_source.hpp"
+#include "db/trace_columns.hpp"
+#include "db/trial_store.hpp"
+#include "shared/core/error.hpp"
+
+namespace s2d::console {
+
+double TrialData::t_first() const {
+  const auto t = telemetry.time();
+  return t.empty() ? 0.0 : t.front();
+}
+double TrialData::t_last() const {
+  const auto t = telemetry.time();
+  return t.empty() ? 0.0 : t.back();
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+template <class Sample>
+std::vector<StreamColumns::Column> columns_of(std::span<const db::TraceColumn<Sample>> cols) {
+  std::vector<StreamColumns::Column> out;
+  for (const auto& c : cols) {
+    if (c.type == db::ColumnType::time_s) continue;
+    out.push_back({c.name, c.type == db::ColumnType::real, 0});
+  }
+  return out;
+}
+
+// Reads a stream window by window into `dst`: windows grow while empty and shrink towards
+// ~16k rows once the rate is known. Stops at capacity (a trial still being recorded has more).
+template <class Sample, class Read>
+void load_stream(StreamColumns& dst, std::span<const db::TraceColumn<Sample>> cols, Read read,
+                 const std::atomic<bool>& stop) {
+  const std::size_t cap = dst.capacity();
+  std::size_t n = 0;
+  double from = -std::numeric_limits<double>::infinity();
+  double window_s = 8.0, to = window_s;
+  while (n < cap && !stop.load()) {
+    const bool last = !std::isfinite(to) || to > 1e9;
+    const std::vector<Sample> rows = read(db::TimeRange{from, last ? std::numeric_limits<double>::infinity() : to});
+    for (const Sample& s : rows) {
+      if (n >= cap) break;
+      dst.time_data()[n] = s.t_s;
+      std::size_t k = 0;
+      for (const auto& c : cols) {
+        if (c.type == db::ColumnType::time_s) continue;
+        const auto& col = dst.columns()[k++];
+        const double v = c.get(s);
+        if (col.real)
+          dst.real_data(col.slot)[n] = static_cast<float>(v);
+        else
+          dst.integer_data(col.slot)[n] = static_cast<std::int16_t>(v);
+      }
+      ++n;
+    }
+    dst.publish(n);
+    if (last) break;
+    from = std::nextafter(to, std::numeric_limits<double>::infinity());
+    if (rows.empty()) {
+      window_s *= 8;
+    } else if (rows.size() > 1 && rows.back().t_s > rows.front().t_s) {
+      const double rate = (rows.size() - 1) / (rows.back().t_s - rows.front().t_s);
+      window_s = std::clamp(16384.0 / rate, 0.5, 1e6);
+    }
+    to = from + window_s;
+  }
+}
+
+class RecordedSource final : public TrialSource {
+ public:
+  RecordedSource(const std::string& db_path, std::int64_t id) : t0_(Clock::now()) {
+    store_.emplace(db::TrialStore::open(db_path, db::TrialStore::Access::read_only));
+    d_.info = store_->trial(id);
+    d_.labels = store_->current_labels(id);
+    d_.context = trial_context(d_.info);
+    d_.telemetry.allocate(columns_of(db::telemetry_columns()), static_cast<std::size_t>(d_.info.rows.telemetry));
+    d_.truth.allocate(columns_of(db::truth_columns()), static_cast<std::size_t>(d_.info.rows.truth));
+    loader_ = std::thread([this, db_path, id] { load(db_path, id); });
+  }
+  ~RecordedSource() override {
+    stop_.store(true);
+    if (loader_.joinable()) loader_.join();
+  }
+  const TrialData& data() const override { return d_; }
+  void wait() const override {
+    while (!complete()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  const RoiImage* frame_at(double t_s) override;
+
+ private:
+  void load(const std::string& db_path, std::int64_t id);
+
+  Clock::time_point t0_;
+  std::optional<db::TrialStore> store_;  // the UI thread's connection (frames on demand)
+  TrialData d_;
+  std::atomic<bool> stop_{false};
+  std::thread loader_;
+  std::optional<RoiImage> image_;
+};
+
+void RecordedSource::load(const std::string& db_path, std::int64_t id) {
+  try {
+    const auto store = db::TrialStore::open(db_path, db::TrialStore::Access::read_only);
+    d_.events = store.events(id);
+    d_.events_ready.store(true, std::memory_order_release);
+    load_stream<TelemetrySample>(d_.telemetry, db::telemetry_columns(),
+                                 [&](db::TimeRange r) { return store.telemetry(id, r); }, stop_);
+    d_.telemetry_ms = ms_since(t0_);
+    {
+      const auto t = d_.telemetry.time();
+      std::vector<std::span<const float>> feet;
+      for (const char* f : kFootNames) feet.push_back(d_.telemetry.real(fmt::format("foot_force_{}", f)));
+      d_.four_foot = plot::all_above(t, feet, d_.context.contact_threshold);
+      d_.dwell_ready.store(true, std::memory_order_release);
+    }
+    for (const auto& f : store.frames(id, {}, false)) d_.frame_t_s.push_back(f.t_s);
+    d_.frames_ready.store(true, std::memory_order_release);
+    load_stream<TruthSample>(d_.truth, db::truth_columns(), [&](db::TimeRange r) { return store.truth(id, r); },
+                             stop_);
+  } catch (const std::exception& e) {
+    d_.error = e.what();
+  }
+  d_.complete_ms = ms_since(t0_);
+  d_.complete.store(true, std::memory_order_release);
+}
+
+const RoiImage* RecordedSource::frame_at(double t_s) {
+  if (!d_.frames_ready.load(std::memory_order_acquire) || d_.frame_t_s.empty()) return nullptr;
+  const auto it = std::upper_bound(d_.frame_t_s.begin(), d_.frame_t_s.end(), t_s);
+  if (it == d_.frame_t_s.begin()) return nullptr;
+  const auto index = static_cast<std::size_t>(it - d_.frame_t_s.begin() - 1);
+  if (image_ && image_->index == index) return &*image_;
+  const double ft = d_.frame_t_s[index];
+  const auto frames = store_->frames(d_.info.id, {ft, ft}, true);
+  if (frames.empty()) return nullptr;
+  const cv::Mat raw(1, static_cast<int>(frames[0].data.size()), CV_8UC1, const_cast<std::uint8_t*>(frames[0].data.data()));
+  const cv::Mat img = cv::imdecode(raw, cv::IMREAD_COLOR);
+  if (img.empty()) return nullptr;
+  cv::Mat rgba;
+  cv::cvtColor(img, rgba, cv::COLOR_BGR2RGBA);
+  RoiImage out;
+  out.index = index;
+  out.t_s = ft;
+  out.width = rgba.cols;
+  out.height = rgba.rows;
+  out.rgba.assign(rgba.data, rgba.data + rgba.total() * rgba.elemSize());
+  image_ = std::move(out);
+  return &*image_;
+}
+
+}  // namespace
+
+std::unique_ptr<TrialSource> open_recorded(const std::string& db_path, std::int64_t trial_id) {
+  return std::make_unique<RecordedSource>(db_path, trial_id);
+}
+
+}  // namespace s2d::console

@@ -1,0 +1,55 @@
+// One recorded per-iteration stream (telemetry or truth) as contiguous typed arrays, one per
+// column of db/trace_columns.hpp: reals as float, integers and states as int16, time as double.
+// The arrays are sized once to the trial's row count; a loader thread fills rows in order and then
+// publishes how many are valid (`ready`, release/acquire), so the UI can draw a trial while it loads
+// without locks and without ever seeing a half-written row.
+#pragma once
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace s2d::console {
+
+class StreamColumns {
+ public:
+  struct Column {
+    std::string name;  // as in db/trace_columns.hpp (e.g. imu_pitch_deg, foot_force_fr)
+    bool real = true;  // float array; otherwise int16
+    std::size_t slot = 0;
+  };
+
+  // Columns in descriptor order; `capacity` rows are allocated up front.
+  void allocate(std::vector<Column> columns, std::size_t capacity);
+  std::size_t capacity() const { return t_s_.size(); }
+  std::size_t ready() const { return ready_.load(std::memory_order_acquire); }
+  const std::vector<Column>& columns() const { return columns_; }
+  int find(std::string_view name) const;  // column index or -1
+
+  // Views of the published rows. Unknown names throw std::out_of_range naming the column.
+  std::span<const double> time() const { return {t_s_.data(), ready()}; }
+  std::span<const float> real(std::string_view name) const;
+  std::span<const std::int16_t> integer(std::string_view name) const;
+  bool is_real(std::string_view name) const;
+
+  // Loader side: write row `i` (< capacity), then publish(n) once rows [0, n) are written.
+  double* time_data() { return t_s_.data(); }
+  float* real_data(std::size_t slot) { return reals_[slot].data(); }
+  std::int16_t* integer_data(std::size_t slot) { return ints_[slot].data(); }
+  void publish(std::size_t n) { ready_.store(n, std::memory_order_release); }
+
+  std::size_t bytes_allocated() const;  // heap bytes of the arrays
+  std::size_t raw_bytes(std::size_t rows) const;  // the same rows in the store's natural widths (int 1 byte)
+
+ private:
+  std::vector<Column> columns_;
+  std::vector<double> t_s_;
+  std::vector<std::vector<float>> reals_;
+  std::vector<std::vector<std::int16_t>> ints_;
+  std::atomic<std::size_t> ready_{0};
+};
+
+}  // namespace s2d::console

@@ -1,0 +1,385 @@
+#include "console/plot/plot.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "console/plot/readout.hpp"
+
+namespace s2d::plot {
+namespace {
+
+constexpr float kLeftMargin = 52;   // y tick labels
+constexpr float kBottomMargin = 16; // x tick labels
+constexpr float kTitleHeight = 16;
+
+struct LineItem {
+  std::string label;
+  Decimated d;
+  Color color;
+  float thickness;
+  std::optional<double> at_a, at_b;  // hold values at the cursors
+};
+struct HLineItem {
+  std::string id, label;
+  double y;
+  Color color;
+  bool fit, drag;
+};
+struct ShadeItem {
+  std::string label;
+  std::vector<Interval> intervals;
+  Color color;
+};
+struct LaneItem {
+  std::string label;
+  std::vector<Run> runs;
+  int lane, lanes;
+  std::vector<std::string> names;
+  std::vector<Color> colors;
+};
+
+struct Context {
+  bool open = false;
+  PlotSpec spec;
+  Rect frame, area;
+  bool hovered = false, active = false, activated = false;
+  ImGuiID id = 0;
+  std::vector<LineItem> lines;
+  std::vector<HLineItem> hlines;
+  std::vector<ShadeItem> shades;
+  std::vector<LaneItem> lanes;
+  std::vector<EventMark> events;
+  std::vector<std::pair<std::string, Color>> notes;
+};
+Context g;
+
+ImVec2 v2(float x, float y) { return ImVec2(x, y); }
+
+double nice_step(double span, int target) {
+  const double raw = span / std::max(1, target);
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  const double f = raw / mag;
+  return mag * (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10);
+}
+
+void fmt_value(char* buf, std::size_t n, double v) {
+  const double a = std::fabs(v);
+  if (a != 0 && (a < 0.01 || a >= 1e5))
+    std::snprintf(buf, n, "%.3g", v);
+  else
+    std::snprintf(buf, n, "%.3f", v);
+}
+
+void draw_ticks(ImDrawList* dl, const Transform& T, bool y_ticks, bool x_ticks) {
+  const Color grid = rgb(255, 255, 255, 22), text = rgb(190, 190, 190);
+  const Rect& r = T.rect;
+  char buf[32];
+  if (x_ticks) {
+    const double step = nice_step(T.x.span(), std::max(2, static_cast<int>(r.w / 90)));
+    for (double t = std::ceil(T.x.min / step) * step; t <= T.x.max; t += step) {
+      const float px = std::floor(T.x_to_px(t)) + 0.5f;
+      dl->AddLine(v2(px, r.y), v2(px, r.y + r.h), grid);
+      std::snprintf(buf, sizeof buf, step < 1 ? "%.2f" : "%.0f", t);
+      dl->AddText(v2(px - 10, r.y + r.h + 1), text, buf);
+    }
+  }
+  if (y_ticks) {
+    const double step = nice_step(T.y.span(), std::max(2, static_cast<int>(r.h / 28)));
+    for (double v = std::ceil(T.y.min / step) * step; v <= T.y.max; v += step) {
+      const float py = std::floor(T.y_to_px(v)) + 0.5f;
+      dl->AddLine(v2(r.x, py), v2(r.x + r.w, py), grid);
+      std::snprintf(buf, sizeof buf, step < 0.1 ? "%.2f" : step < 1 ? "%.1f" : "%.0f", std::fabs(v) < 1e-12 ? 0.0 : v);
+      const float w = ImGui::CalcTextSize(buf).x;
+      dl->AddText(v2(r.x - w - 4, py - 7), text, buf);
+    }
+  }
+}
+
+void draw_line(ImDrawList* dl, const Transform& T, const LineItem& l) {
+  std::vector<ImVec2> pts;
+  pts.reserve(l.d.columns.size() * 4 + 2);
+  if (l.d.has_before) pts.push_back(v2(T.x_to_px(l.d.t_before), T.y_to_px(l.d.v_before)));
+  for (const auto& c : l.d.columns) {
+    const float x = T.rect.x + c.px + 0.5f;
+    pts.push_back(v2(x, T.y_to_px(c.first)));
+    if (c.count > 1) {
+      // first -> extreme -> other extreme -> last keeps the whole [min, max] stroke in the column
+      const bool up = c.first <= c.last;
+      pts.push_back(v2(x, T.y_to_px(up ? c.min : c.max)));
+      pts.push_back(v2(x, T.y_to_px(up ? c.max : c.min)));
+      pts.push_back(v2(x, T.y_to_px(c.last)));
+    }
+  }
+  if (l.d.has_after) pts.push_back(v2(T.x_to_px(l.d.t_after), T.y_to_px(l.d.v_after)));
+  if (pts.size() == 1) dl->AddRectFilled(pts[0], v2(pts[0].x + 2, pts[0].y + 2), l.color);
+  // ImGui's polyline allocates per call; keep batches moderate so big plots stay fast.
+  constexpr std::size_t kBatch = 4096;
+  for (std::size_t i = 0; i + 1 < pts.size(); i += kBatch - 1) {
+    const std::size_t n = std::min(kBatch, pts.size() - i);
+    dl->AddPolyline(pts.data() + i, static_cast<int>(n), l.color, ImDrawFlags_None, l.thickness);
+  }
+}
+
+}  // namespace
+
+Color palette(int i) {
+  static constexpr Color p[] = {rgb(80, 160, 255), rgb(255, 140, 40), rgb(90, 200, 90),  rgb(230, 80, 200),
+                                rgb(180, 180, 90), rgb(140, 110, 255), rgb(60, 210, 200), rgb(240, 240, 240)};
+  return p[static_cast<std::size_t>(i) % (sizeof p / sizeof p[0])];
+}
+
+bool BeginPlot(const PlotSpec& spec) {
+  g = Context{};
+  g.spec = spec;
+  const ImVec2 pos = ImGui::GetCursorScreenPos();
+  const float w = std::max(60.0f, ImGui::GetContentRegionAvail().x);
+  const float h = std::max(40.0f, spec.height_px);
+  g.id = ImGui::GetID(spec.id);  // the id the button below gets
+  ImGui::InvisibleButton(spec.id, v2(w, h), ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+  g.hovered = ImGui::IsItemHovered();
+  g.active = ImGui::IsItemActive();
+  g.activated = ImGui::IsItemActivated();
+  if (!ImGui::IsItemVisible() || !spec.x.valid()) return false;
+  g.frame = Rect{pos.x, pos.y, w, h};
+  const float left = spec.lanes ? 110.0f : kLeftMargin;
+  g.area = Rect{std::floor(pos.x + left), std::floor(pos.y + kTitleHeight), std::floor(w - left - 8),
+                std::floor(h - kTitleHeight - (spec.show_x_ticks ? kBottomMargin : 2))};
+  if (g.area.w < 10 || g.area.h < 10) return false;
+  g.open = true;
+  return true;
+}
+
+template <class V>
+static void add_line(const char* label, std::span<const double> t, std::span<const V> v, Color color, ValueMap map,
+                     float thickness) {
+  if (!g.open) return;
+  LineItem l{label, decimate(t, v, g.spec.x, static_cast<int>(g.area.w), map), color, thickness, {}, {}};
+  if (g.spec.cursor_t)
+    if (auto a = hold_value(t, v, *g.spec.cursor_t)) l.at_a = map(*a);
+  if (g.spec.cursor2_t)
+    if (auto b = hold_value(t, v, *g.spec.cursor2_t)) l.at_b = map(*b);
+  g.lines.push_back(std::move(l));
+}
+
+void PlotLine(const char* label, std::span<const double> t, std::span<const float> v, Color color, ValueMap map,
+              float thickness) {
+  add_line(label, t, v, color, map, thickness);
+}
+void PlotLine(const char* label, std::span<const double> t, std::span<const std::int16_t> v, Color color,
+              ValueMap map, float thickness) {
+  add_line(label, t, v, color, map, thickness);
+}
+
+void DragLineY(const char* id, double y, Color color, const char* label, bool fit, bool draggable) {
+  if (g.open && std::isfinite(y)) g.hlines.push_back({id, label, y, color, fit, draggable});
+}
+
+void PlotShaded(const char* label, std::span<const Interval> intervals, Color color) {
+  if (!g.open) return;
+  ShadeItem s{label, {}, color};
+  for (const auto& i : intervals)
+    if (i.t1_s >= g.spec.x.min && i.t0_s <= g.spec.x.max) s.intervals.push_back(i);
+  g.shades.push_back(std::move(s));
+}
+
+void PlotDigital(const char* label, std::span<const Run> runs, int lane, int lane_count,
+                 const std::vector<std::string>& names, const std::vector<Color>& colors) {
+  if (g.open) g.lanes.push_back({label, {runs.begin(), runs.end()}, lane, lane_count, names, colors});
+}
+
+void PlotEvents(std::span<const EventMark> events) {
+  if (!g.open) return;
+  for (const auto& e : events)
+    if (e.t_s >= g.spec.x.min && e.t_s <= g.spec.x.max) g.events.push_back(e);
+}
+
+void PlotNote(const std::string& text, Color color) {
+  if (g.open) g.notes.emplace_back(text, color);
+}
+
+PlotInput EndPlot() {
+  PlotInput in;
+  if (!g.open) return in;
+  g.open = false;
+  const PlotSpec& s = g.spec;
+  // y range: the caller's, or fitted over what was declared
+  Range y = s.y;
+  if (s.lanes) {
+    int lanes = 1;
+    for (const auto& l : g.lanes) lanes = std::max(lanes, l.lanes);
+    y = Range{0, static_cast<double>(lanes)};
+  } else if (s.y_auto) {
+    double lo = 0, hi = 0;
+    bool any = false;
+    for (const auto& l : g.lines) {
+      double a, b;
+      if (value_range(l.d, a, b)) lo = any ? std::min(lo, a) : a, hi = any ? std::max(hi, b) : b, any = true;
+    }
+    for (const auto& h : g.hlines)
+      if (h.fit) lo = any ? std::min(lo, h.y) : h.y, hi = any ? std::max(hi, h.y) : h.y, any = true;
+    if (!any) lo = 0, hi = 1;
+    if (hi - lo < 1e-9) lo -= 1, hi += 1;
+    const double pad = 0.06 * (hi - lo);
+    y = Range{lo - pad, hi + pad};
+  }
+  if (!y.valid()) y = Range{0, 1};
+  const Transform T{g.area, s.x, y};
+  in.transform = T;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const Rect& r = g.area;
+  const ImVec2 a0 = v2(r.x, r.y), a1 = v2(r.x + r.w, r.y + r.h);
+  dl->AddRectFilled(v2(g.frame.x, g.frame.y), v2(g.frame.x + g.frame.w, g.frame.y + g.frame.h), rgb(24, 26, 30));
+  dl->AddRectFilled(a0, a1, rgb(14, 15, 18));
+  dl->AddText(v2(g.frame.x + 4, g.frame.y + 1), rgb(230, 230, 230), s.title);
+  if (s.cursor_t && s.cursor2_t) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "dt = %.3f s", *s.cursor2_t - *s.cursor_t);
+    dl->AddText(v2(r.x + r.w - ImGui::CalcTextSize(buf).x - 4, g.frame.y + 1), kCursor2Color, buf);
+  }
+  draw_ticks(dl, T, !s.lanes, s.show_x_ticks);
+  dl->PushClipRect(a0, a1, true);
+  for (const auto& sh : g.shades)
+    for (const auto& i : sh.intervals)
+      dl->AddRectFilled(v2(std::max(r.x, T.x_to_px(i.t0_s)), r.y),
+                        v2(std::max(std::min(r.x + r.w, T.x_to_px(i.t1_s)), T.x_to_px(i.t0_s) + 1), r.y + r.h),
+                        sh.color);
+  for (const auto& l : g.lanes) {
+    const float lane_h = r.h / static_cast<float>(l.lanes);
+    const float y0 = r.y + lane_h * l.lane + 1, y1 = r.y + lane_h * (l.lane + 1) - 1;
+    for (const auto& run : l.runs) {
+      const float x0 = std::max(r.x, T.x_to_px(run.t0_s));
+      const float x1 = std::max(x0 + 1, std::min(r.x + r.w, T.x_to_px(run.t1_s)));
+      const auto vi = static_cast<std::size_t>(run.value);
+      const Color c = vi < l.colors.size() ? l.colors[vi] : palette(run.value);
+      dl->AddRectFilled(v2(x0, y0), v2(x1, y1), c);
+      const char* name = vi < l.names.size() ? l.names[vi].c_str() : nullptr;
+      char num[16];
+      if (!name) std::snprintf(num, sizeof num, "%d", run.value), name = num;
+      const ImVec2 ts = ImGui::CalcTextSize(name);
+      if (x1 - x0 > 24) {  // the name, clipped to its run
+        dl->PushClipRect(v2(x0, y0), v2(x1 - 2, y1), true);
+        dl->AddText(v2(x0 + 3, (y0 + y1 - ts.y) / 2), rgb(10, 10, 10), name);
+        dl->PopClipRect();
+      }
+    }
+    const ImVec2 ts = ImGui::CalcTextSize(l.label.c_str());
+    dl->PopClipRect();
+    dl->AddText(v2(g.frame.x + 4, r.y + lane_h * (l.lane + 0.5f) - ts.y / 2), rgb(210, 210, 210), l.label.c_str());
+    dl->PushClipRect(a0, a1, true);
+  }
+  for (const auto& l : g.lines) draw_line(dl, T, l);
+  for (const auto& h : g.hlines) {
+    const float row = static_cast<float>(T.y_row(h.y));
+    dl->AddRectFilled(v2(r.x, row), v2(r.x + r.w, row + 1), h.color);
+    if (!h.label.empty()) {
+      const ImVec2 ts = ImGui::CalcTextSize(h.label.c_str());
+      const float ty = row - ts.y - 1 < r.y ? row + 2 : row - ts.y - 1;  // below the line at the top edge
+      dl->AddText(v2(r.x + r.w - ts.x - 4, ty), h.color, h.label.c_str());
+    }
+  }
+  // events: a thin line and a tag at the top; hovering shows the detail
+  const ImVec2 mouse = ImGui::GetIO().MousePos;
+  const EventMark* hovered_event = nullptr;
+  for (const auto& e : g.events) {
+    const float x = std::floor(T.x_to_px(e.t_s));
+    const Color c = e.color ? e.color : rgb(200, 200, 200);
+    dl->AddRectFilled(v2(x, r.y), v2(x + 1, r.y + r.h), (c & 0x00FFFFFFu) | 0x70000000u);
+    dl->AddTriangleFilled(v2(x - 4, r.y), v2(x + 5, r.y), v2(x + 0.5f, r.y + 6), c);
+    if (g.hovered && std::fabs(mouse.x - x) < 3) hovered_event = &e;
+  }
+  // cursors last so they stay visible over everything
+  if (s.cursor_t) {
+    const float x = static_cast<float>(T.x_col(*s.cursor_t));
+    dl->AddRectFilled(v2(x, r.y), v2(x + 1, r.y + r.h), kCursorColor);
+  }
+  if (s.cursor2_t) {
+    const float x = static_cast<float>(T.x_col(*s.cursor2_t));
+    dl->AddRectFilled(v2(x, r.y), v2(x + 1, r.y + r.h), kCursor2Color);
+  }
+  // legend with the zero-order-hold readouts at the cursors
+  {
+    float ly = r.y + 3;
+    char buf[160], va[24], vb[24], vd[24];
+    for (const auto& l : g.lines) {
+      std::string text = l.label;
+      if (l.at_a) fmt_value(va, sizeof va, *l.at_a), text += std::string("  A ") + va;
+      if (l.at_b) fmt_value(vb, sizeof vb, *l.at_b), text += std::string("  B ") + vb;
+      if (l.at_a && l.at_b) fmt_value(vd, sizeof vd, *l.at_b - *l.at_a), text += std::string("  d ") + vd;
+      std::snprintf(buf, sizeof buf, "%s", text.c_str());
+      const ImVec2 ts = ImGui::CalcTextSize(buf);
+      dl->AddRectFilled(v2(r.x + 3, ly - 1), v2(r.x + 18 + ts.x, ly + ts.y), rgb(0, 0, 0, 150));
+      dl->AddRectFilled(v2(r.x + 5, ly + 4), v2(r.x + 13, ly + 10), l.color);
+      dl->AddText(v2(r.x + 16, ly - 1), rgb(230, 230, 230), buf);
+      ly += ts.y + 1;
+    }
+    for (const auto& [text, color] : g.notes) {
+      const ImVec2 ts = ImGui::CalcTextSize(text.c_str());
+      dl->AddRectFilled(v2(r.x + 3, ly - 1), v2(r.x + 8 + ts.x, ly + ts.y), rgb(0, 0, 0, 150));
+      dl->AddText(v2(r.x + 5, ly - 1), color, text.c_str());
+      ly += ts.y + 1;
+    }
+  }
+  // input -> PlotInput (the caller applies it as actions)
+  const ImGuiIO& io = ImGui::GetIO();
+  in.hovered = g.hovered;
+  if (g.hovered) {
+    in.hover_t = T.px_to_x(mouse.x);
+    in.hover_y = T.px_to_y(mouse.y);
+    if (io.MouseWheel != 0) {
+      in.zoom_factor = std::pow(0.8, io.MouseWheel);
+      in.zoom_about_t = in.hover_t;
+    }
+    if (ImGui::IsMouseDoubleClicked(0)) in.fit = true;
+  }
+  ImGuiStorage* st = ImGui::GetStateStorage();
+  const ImGuiID grab_key = g.id + 1;
+  if (g.activated && ImGui::IsMouseClicked(0)) {
+    int grabbed = -1;
+    for (std::size_t i = 0; i < g.hlines.size(); ++i)
+      if (g.hlines[i].drag && std::fabs(T.y_to_px(g.hlines[i].y) - mouse.y) < 5) grabbed = static_cast<int>(i);
+    st->SetInt(grab_key, grabbed);
+  }
+  if (g.active && ImGui::IsMouseDown(0)) {
+    const int grabbed = st->GetInt(grab_key, -1);
+    if (grabbed >= 0 && grabbed < static_cast<int>(g.hlines.size())) {
+      in.dragged_line = g.hlines[static_cast<std::size_t>(grabbed)].id;
+      in.dragged_y = T.px_to_y(mouse.y);
+    } else if (ImGui::IsMouseDragging(0, 2.0f) && io.MouseDelta.x != 0) {
+      in.pan_dt = -io.MouseDelta.x / r.w * s.x.span();
+    }
+  }
+  if (g.hovered && ImGui::IsMouseReleased(0) && io.MouseDragMaxDistanceSqr[0] < 9 && st->GetInt(grab_key, -1) < 0) {
+    if (io.KeyShift)
+      in.set_cursor2_t = T.px_to_x(mouse.x);
+    else
+      in.set_cursor_t = T.px_to_x(mouse.x);
+  }
+  // right drag: box zoom (the press position is ImGui's own MouseClickedPos)
+  const ImVec2 p0 = io.MouseClickedPos[1];
+  if (r.contains(p0.x, p0.y) && (ImGui::IsMouseDown(1) || ImGui::IsMouseReleased(1))) {
+    const float dx = std::fabs(mouse.x - p0.x), dy = std::fabs(mouse.y - p0.y);
+    if (dx > 4 || dy > 4) {
+      const ImVec2 b0 = v2(std::min(p0.x, mouse.x), std::min(p0.y, mouse.y));
+      const ImVec2 b1 = v2(std::max(p0.x, mouse.x), std::max(p0.y, mouse.y));
+      dl->AddRectFilled(b0, b1, rgb(120, 170, 255, 50));
+      dl->AddRect(b0, b1, rgb(120, 170, 255, 200));
+      if (ImGui::IsMouseReleased(1)) {
+        in.box_x = Range{T.px_to_x(b0.x), T.px_to_x(b1.x)};
+        if (dy > 4 && !s.lanes) in.box_y = Range{T.px_to_y(b1.y), T.px_to_y(b0.y)};
+      }
+    } else if (ImGui::IsMouseReleased(1) && g.hovered) {
+      in.set_cursor2_t = T.px_to_x(mouse.x);
+    }
+  }
+  dl->PopClipRect();
+  if (hovered_event) ImGui::SetTooltip("%.3f s  %s\n%s", hovered_event->t_s, hovered_event->kind.c_str(),
+                                       hovered_event->detail.c_str());
+  else if (g.hovered && !s.lanes)
+    ImGui::SetTooltip("t %.3f s\ny %.4g", in.hover_t, in.hover_y);
+  return in;
+}
+
+}  // namespace s2d::plot

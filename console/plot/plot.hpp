@@ -1,0 +1,85 @@
+// The plot engine: an ImPlot-like immediate-mode API drawn on ImGui's draw list (Debian ships no
+// ImPlot). Between BeginPlot and EndPlot the caller declares items; EndPlot fits the y axis over
+// what was declared (when asked), draws everything with one Transform and returns what the user did
+// to the plot (PlotInput). The engine never changes application state: the caller turns PlotInput
+// into actions, so a click and a script line do the same thing. This header does not include ImGui.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "console/plot/decimate.hpp"
+#include "console/plot/runs.hpp"
+#include "console/plot/transform.hpp"
+
+namespace s2d::plot {
+
+using Color = std::uint32_t;  // ImGui's packed colour (IM_COL32 layout)
+constexpr Color rgb(unsigned r, unsigned g, unsigned b, unsigned a = 255) {
+  return (a << 24) | (b << 16) | (g << 8) | r;
+}
+
+struct PlotSpec {
+  const char* id = "plot";
+  const char* title = "";
+  float height_px = 150;  // whole widget
+  Range x;                // shared trial-time range, s
+  bool y_auto = true;     // fit y over the visible items (PlotLine, and lines with fit = true)
+  Range y;                // used when !y_auto
+  std::optional<double> cursor_t;   // cursor A, s
+  std::optional<double> cursor2_t;  // cursor B, s
+  bool lanes = false;     // a state-lane plot: y is lane index, no y ticks
+  bool show_x_ticks = true;
+};
+
+struct EventMark {
+  double t_s = 0;
+  std::string kind;
+  std::string detail;
+  Color color = 0;
+};
+
+// What the user did to the plot this frame, in data units.
+struct PlotInput {
+  Transform transform;  // the mapping EndPlot drew with (tests and the frame report use it)
+  bool hovered = false;
+  double hover_t = 0, hover_y = 0;
+  double pan_dt = 0;           // left drag: move the x range by this, s
+  double zoom_factor = 1;      // wheel: scale the x span by this ...
+  double zoom_about_t = 0;     // ... keeping this time under the mouse
+  std::optional<double> set_cursor_t;   // click
+  std::optional<double> set_cursor2_t;  // shift-click
+  std::optional<Range> box_x, box_y;    // right drag: zoom to this box
+  bool fit = false;                     // double click: whole trial, y auto
+  std::optional<std::string> dragged_line;  // a draggable DragLineY moved ...
+  double dragged_y = 0;                     // ... to this value
+};
+
+bool BeginPlot(const PlotSpec& spec);
+// A line through (t[i], map(v[i])), decimated per pixel column; its zero-order-hold value at the
+// cursors goes to the legend.
+void PlotLine(const char* label, std::span<const double> t, std::span<const float> v, Color color,
+              ValueMap map = {}, float thickness = 1.5f);
+void PlotLine(const char* label, std::span<const double> t, std::span<const std::int16_t> v, Color color,
+              ValueMap map = {}, float thickness = 1.5f);
+// A horizontal reference line at y (drawn 1 px on row Transform::y_row(y)); `fit` includes it in
+// the y autoscale; `draggable` lets the user move it (reported in PlotInput::dragged_line).
+void DragLineY(const char* id, double y, Color color, const char* label, bool fit = true, bool draggable = false);
+// Shaded time intervals over the plot's height.
+void PlotShaded(const char* label, std::span<const Interval> intervals, Color color);
+// One state lane (PlotDigital): runs coloured and named by value; lane 0 is the top one.
+void PlotDigital(const char* label, std::span<const Run> runs, int lane, int lane_count,
+                 const std::vector<std::string>& names, const std::vector<Color>& colors);
+void PlotEvents(std::span<const EventMark> events);
+// A line of text in the legend box (for panels whose readout is not one line item).
+void PlotNote(const std::string& text, Color color);
+PlotInput EndPlot();
+
+// Palette shared by panels (readable on the dark background).
+Color palette(int i);
+inline constexpr Color kCursorColor = rgb(255, 220, 0);
+inline constexpr Color kCursor2Color = rgb(0, 220, 255);
+
+}  // namespace s2d::plot

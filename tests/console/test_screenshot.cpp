@@ -1,0 +1,181 @@
+// Headless rendering is real: a stair trial recorded into a real store, drawn through EGL into an
+// offscreen framebuffer, checked at the pixels the plot's own transform predicts. The command-line
+// path (s2d-console --headless --screenshot) must produce the same pixels.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <opencv2/imgcodecs.hpp>
+#include <set>
+
+#include "console/app/actions.hpp"
+#include "console/app/gl_render.hpp"
+#include "console_fixture.hpp"
+
+namespace s2d::console {
+namespace {
+
+using Rgb = std::array<int, 3>;
+constexpr Rgb kNoseDown{255, 60, 60};  // console/app/panels.cpp kNoseDownColor
+constexpr Rgb kCursor{255, 220, 0};    // plot::kCursorColor
+
+Rgb px(const Pixels& p, int x, int y) {
+  const auto* q = p.at(x, y);
+  return {q[0], q[1], q[2]};
+}
+
+// Fraction of the pixels on row y, x in [x0, x1), that have colour c.
+double row_fraction(const Pixels& p, int y, int x0, int x1, Rgb c) {
+  int hit = 0;
+  for (int x = x0; x < x1; ++x) hit += px(p, x, y) == c;
+  return static_cast<double>(hit) / (x1 - x0);
+}
+double column_fraction(const Pixels& p, int x, int y0, int y1, Rgb c) {
+  int hit = 0;
+  for (int y = y0; y < y1; ++y) hit += px(p, x, y) == c;
+  return static_cast<double>(hit) / (y1 - y0);
+}
+
+struct CliRun {
+  int code = -1;
+  std::string output;
+};
+CliRun run(const std::string& args) {
+  CliRun r;
+  FILE* f = popen((std::string(S2D_CONSOLE) + " " + args + " 2>&1").c_str(), "r");
+  char buf[512];
+  while (f && fgets(buf, sizeof buf, f)) r.output += buf;
+  const int st = f ? pclose(f) : -1;
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+class Screenshot : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new test::ScratchDir();
+    db_ = dir_->file("stair.sqlite");
+    trial_ = test::record_lockstep_trial(db_, "stair", 2, "settle");
+  }
+  static void TearDownTestSuite() { delete dir_; }
+  static test::ScratchDir* dir_;
+  static std::string db_;
+  static test::RecordedTrial trial_;
+};
+test::ScratchDir* Screenshot::dir_ = nullptr;
+std::string Screenshot::db_;
+test::RecordedTrial Screenshot::trial_;
+
+TEST_F(Screenshot, ThresholdRowCursorColumnAndLinkedPanelsAreWhereTheTransformSays) {
+  AppState s = open_app(db_, default_layout_dir());
+  select_trial(s, trial_.id);
+  wait_loaded(s);
+  const double t_cursor = s.view.min + 0.37 * s.view.span();
+  set_cursor(s, t_cursor);
+  HeadlessRenderer r(1600, 900);
+  for (int i = 0; i < 3; ++i) r.frame(s);
+  const Pixels p = r.pixels();
+  ASSERT_EQ(p.width, 1600);
+  ASSERT_EQ(p.height, 900);
+
+  // not blank: many colours, and the pitch panel's own line colour is drawn
+  std::set<int> colours;
+  for (int y = 0; y < p.height; y += 3)
+    for (int x = 0; x < p.width; x += 3) {
+      const Rgb c = px(p, x, y);
+      colours.insert(c[0] << 16 | c[1] << 8 | c[2]);
+    }
+  EXPECT_GT(colours.size(), 100u);
+
+  ASSERT_TRUE(s.report.plots.count("pitch"));
+  const plot::Transform& T = s.report.plots.at("pitch");
+  const auto& k = s.source->data().context;
+  ASSERT_DOUBLE_EQ(k.nose_down_deg, 12.0);
+  EXPECT_LE(T.y.min, k.pitch_deep_deg);  // the autoscale includes both thresholds
+  EXPECT_GE(T.y.max, k.nose_down_deg);
+  const int row = T.y_row(k.nose_down_deg);
+  const int x0 = static_cast<int>(T.rect.x + T.rect.w * 0.5f), x1 = static_cast<int>(T.rect.x + T.rect.w) - 1;
+  EXPECT_GT(row_fraction(p, row, x0, x1, kNoseDown), 0.8) << "row " << row;
+  EXPECT_LT(row_fraction(p, row - 3, x0, x1, kNoseDown), 0.05);  // only that row
+  EXPECT_LT(row_fraction(p, row + 3, x0, x1, kNoseDown), 0.05);
+
+  // one cursor shared by every time plot, at the column each one's transform predicts, and the
+  // same x range everywhere (linked)
+  int plots = 0;
+  for (const auto& [id, Tp] : s.report.plots) {
+    ++plots;
+    EXPECT_EQ(Tp.x.min, s.view.min) << id;
+    EXPECT_EQ(Tp.x.max, s.view.max) << id;
+    const int col = Tp.x_col(t_cursor);
+    EXPECT_GT(column_fraction(p, col, static_cast<int>(Tp.rect.y) + 1, static_cast<int>(Tp.rect.y + Tp.rect.h) - 1,
+                              kCursor),
+              0.9)
+        << id << " column " << col;
+    EXPECT_LT(column_fraction(p, col + 3, static_cast<int>(Tp.rect.y) + 1,
+                              static_cast<int>(Tp.rect.y + Tp.rect.h) - 1, kCursor),
+              0.1)
+        << id;
+  }
+  EXPECT_GE(plots, 5);  // states, pitch, foot force, velocity, loop period
+
+  // pan: every panel moves together
+  pan(s, 0.1 * s.view.span());
+  r.frame(s);
+  for (const auto& [id, Tp] : s.report.plots) EXPECT_EQ(Tp.x.min, s.view.min) << id;
+
+  // the command line draws the same frame
+  const std::string out = dir_->file("cli.png");
+  const CliRun cli = run(fmt::format("--db {} --headless --screenshot {} --trial {} --at {:.17g}", db_, out, trial_.id,
+                                  t_cursor));
+  ASSERT_EQ(cli.code, 0) << cli.output;
+  const cv::Mat img = cv::imread(out, cv::IMREAD_COLOR);
+  ASSERT_EQ(img.cols, 1600);
+  ASSERT_EQ(img.rows, 900);
+  int same = 0;
+  for (int x = x0; x < x1; ++x) {
+    const cv::Vec3b b = img.at<cv::Vec3b>(row, x);
+    same += Rgb{b[2], b[1], b[0]} == kNoseDown;
+  }
+  EXPECT_GT(static_cast<double>(same) / (x1 - x0), 0.8);
+}
+
+TEST_F(Screenshot, ScriptScreenshotsAndBadValuesOnTheCommandLine) {
+  const std::string script = dir_->file("demo.actions");
+  const std::string shot = dir_->file("scripted.png");
+  {
+    FILE* f = std::fopen(script.c_str(), "w");
+    std::fprintf(f, "at 0 select trial=%lld\nat 0.1 cursor t=3\nat 0.2 layout e2e\nat 0.3 screenshot %s\nat 0.4 quit\n",
+                 static_cast<long long>(trial_.id), shot.c_str());
+    std::fclose(f);
+  }
+  const CliRun ok = run(fmt::format("--db {} --headless --actions {} --size 1280x720", db_, script));
+  ASSERT_EQ(ok.code, 0) << ok.output;
+  const cv::Mat img = cv::imread(shot, cv::IMREAD_COLOR);
+  EXPECT_EQ(img.cols, 1280);
+  EXPECT_EQ(img.rows, 720);
+
+  const auto refused = [&](const std::string& args, const std::string& needle) {
+    const CliRun r = run(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(needle), std::string::npos) << args << "\n" << r.output;
+  };
+  refused(fmt::format("--db {} --headless --screenshot x.png --size 10x10", db_), "--size: 10x10 is outside");
+  refused(fmt::format("--db {} --headless --screenshot x.png --size wide", db_), "--size: 'wide' is not WxH");
+  refused(fmt::format("--db {} --headless --screenshot x.png --trial 77", db_), "trial 77: no such trial");
+  refused(fmt::format("--db {} --headless --screenshot x.png --trial {} --at 1e6", db_, trial_.id), "s is outside trial");
+  refused(fmt::format("--db {} --headless --screenshot x.png --trial {} --at soon", db_, trial_.id), "--at: 'soon'");
+  refused(fmt::format("--db {} --headless --screenshot x.png --layout nope", db_), "--layout: layout 'nope'");
+  refused(fmt::format("--db {} --headless --screenshot x.jpg", db_), "must end in .png");
+  refused(fmt::format("--db {} --screenshot x.png", db_), "--screenshot: needs --headless");
+  {
+    FILE* f = std::fopen(script.c_str(), "w");
+    std::fprintf(f, "at 0 select trial=1\nat 0.5 estop\n");
+    std::fclose(f);
+  }
+  refused(fmt::format("--db {} --headless --actions {}", db_, script), "demo.actions:2: estop: needs --domain");
+}
+
+}  // namespace
+}  // namespace s2d::console
