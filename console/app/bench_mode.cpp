@@ -96,36 +96,56 @@ int run_bench(const ConsoleOptions& o) {
   }
   AppState s = open_app(db_path, o.layout_dir);
   set_layout(s, "stair");
+  const std::int64_t id = s.trials.front().info.id;
+  // memory the opened trial costs the process: RSS before and after opening it, before any
+  // renderer exists (llvmpipe's own buffers are not the trial's)
+  {
+    const std::size_t rss0 = rss_bytes();
+    select_trial(s, id);
+    wait_loaded(s);
+    const std::size_t rss1 = rss_bytes();
+    const TrialData& d = s.source->data();
+    const std::size_t raw = d.telemetry.raw_bytes(d.telemetry.ready());
+    std::cout << fmt::format(
+        "bench: memory: raw sample bytes {:.1f} MB ({} rows x {} B); the columns hold {:.1f} MB ({:.2f}x raw); "
+        "opening the trial grew the process RSS by {:.1f} MB ({:.2f}x raw)\n",
+        raw / 1e6, d.telemetry.ready(), raw / std::max<std::size_t>(1, d.telemetry.ready()),
+        d.telemetry.bytes_allocated() / 1e6, static_cast<double>(d.telemetry.bytes_allocated()) / raw,
+        (static_cast<double>(rss1) - rss0) / 1e6, (static_cast<double>(rss1) - rss0) / raw);
+    s.source.reset();
+  }
   HeadlessRenderer r(1600, 900);
   for (int i = 0; i < 3; ++i) r.frame(s);  // the empty console, so fonts and buffers exist
   r.finish();
-  const std::size_t rss0 = rss_bytes();
+  {  // baseline: the console with no trial open
+    const auto t0 = Clock::now();
+    for (int i = 0; i < 120; ++i) r.frame(s);
+    r.finish();
+    const double total = ms(t0, Clock::now());
+    std::cout << fmt::format("bench: baseline, no trial open: {:.1f} frames/s ({:.2f} ms/frame, {} vertices)\n",
+                             120 / total * 1000, total / 120, r.last_vertices());
+  }
 
-  // open -> every panel shows the whole trial (the window keeps drawing while it loads)
+  // open -> every panel shows the whole trial (the console keeps drawing while it loads)
   const auto t_open = Clock::now();
-  select_trial(s, s.trials.front().info.id);
+  select_trial(s, id);
   int load_frames = 0;
+  double first_rows_ms = -1;
   while (!s.source->complete()) {
     r.frame(s);
     ++load_frames;
+    if (first_rows_ms < 0 && s.source->data().telemetry.ready() > 0) first_rows_ms = ms(t_open, Clock::now());
   }
   r.frame(s);  // the first frame that draws all of it (on_frame fitted the view)
   r.finish();
   const auto t_shown = Clock::now();
   const TrialData& d = s.source->data();
-  const std::size_t rss1 = rss_bytes();
-  const std::size_t raw = d.telemetry.raw_bytes(d.telemetry.ready());
   std::cout << fmt::format(
       "bench: open -> whole trial in every panel: {:.0f} ms (telemetry read {:.0f} ms, all streams {:.0f} ms; "
-      "{} frames drawn while loading)\n",
-      ms(t_open, t_shown), d.telemetry_ms, d.complete_ms, load_frames);
+      "{} frames drawn while loading, the first rows on screen after {:.0f} ms)\n",
+      ms(t_open, t_shown), d.telemetry_ms, d.complete_ms, load_frames, first_rows_ms);
   std::cout << fmt::format("bench: {} of {} rows shown, view {:.1f}..{:.1f} s\n", d.telemetry.ready(), n, s.view.min,
                            s.view.max);
-  std::cout << fmt::format(
-      "bench: memory: raw sample bytes {:.1f} MB; columns hold {:.1f} MB ({:.2f}x); process RSS grew {:.1f} MB "
-      "({:.2f}x raw)\n",
-      raw / 1e6, d.telemetry.bytes_allocated() / 1e6, static_cast<double>(d.telemetry.bytes_allocated()) / raw,
-      (static_cast<double>(rss1) - rss0) / 1e6, (static_cast<double>(rss1) - rss0) / raw);
 
   // panning: the whole trial in view (every sample decimated each frame), then a 60 s window
   for (const double span_s : {s.view.span(), 60.0}) {
@@ -135,13 +155,19 @@ int run_bench(const ConsoleOptions& o) {
     for (int i = 0; i < 5; ++i) r.frame(s);
     r.finish();
     const auto t0 = Clock::now();
+    double build = 0, submit = 0;
+    std::size_t vertices = 0;
     for (int i = 0; i < kFrames; ++i) {
       pan(s, i < kFrames / 2 ? step : -step);
       set_cursor(s, s.view.min + 0.5 * s.view.span());
       r.frame(s);
+      build += r.last_build_ms(), submit += r.last_submit_ms(), vertices += r.last_vertices();
     }
     r.finish();
     const double total = ms(t0, Clock::now());
+    std::cout << fmt::format("bench:   per frame: build {:.2f} ms, GL submit {:.2f} ms, {} vertices; the rest is the "
+                             "rasterizer finishing\n",
+                             build / kFrames, submit / kFrames, vertices / kFrames);
     std::cout << fmt::format("bench: panning with {:.0f} s in view: {} frames in {:.0f} ms = {:.1f} frames/s ({:.2f} ms/frame)\n",
                              span_s, kFrames, total, kFrames / total * 1000, total / kFrames);
   }

@@ -100,8 +100,9 @@ void apply_console_style() {
   st.WindowPadding = ImVec2(4, 4);
   st.ItemSpacing = ImVec2(4, 3);
   st.CellPadding = ImVec2(3, 1);
-  st.Colors[ImGuiCol_WindowBg] = ImVec4(0.08f, 0.085f, 0.1f, 1);
-  st.Colors[ImGuiCol_ChildBg] = ImVec4(0.08f, 0.085f, 0.1f, 1);
+  // The main window draws no background: the renderer's clear colour is it. On a software
+  // rasterizer every full-screen layer costs a full pass of blended fragments, so none is drawn twice.
+  st.Colors[ImGuiCol_WindowBg] = ImVec4(0.08f, 0.085f, 0.1f, 1);  // popups, menus, tooltips
 }
 
 void draw_frame(AppState& s, const UiServices& services) {
@@ -113,7 +114,7 @@ void draw_frame(AppState& s, const UiServices& services) {
   ImGui::SetNextWindowPos(ImVec2(0, 0));
   ImGui::SetNextWindowSize(io.DisplaySize);
   ImGui::Begin("s2d-console", nullptr,
-               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_MenuBar |
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_MenuBar | ImGuiWindowFlags_NoBackground |
                    ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoScrollWithMouse);
   try {
     draw_menu(s);

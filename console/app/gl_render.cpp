@@ -11,6 +11,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <chrono>
 #include <stdexcept>
 
 #include "shared/core/error.hpp"
@@ -124,6 +125,8 @@ HeadlessRenderer::~HeadlessRenderer() {
 }
 
 void HeadlessRenderer::frame(AppState& s, double dt_s) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(w_), static_cast<float>(h_));
   io.DeltaTime = static_cast<float>(dt_s > 0 ? dt_s : 1.0 / 60.0);
@@ -131,11 +134,15 @@ void HeadlessRenderer::frame(AppState& s, double dt_s) {
   ImGui::NewFrame();
   draw_frame(s, services_);
   ImGui::Render();
+  const auto t1 = Clock::now();
+  vertices_ = static_cast<std::size_t>(ImGui::GetDrawData()->TotalVtxCount);
   glBindFramebuffer(GL_FRAMEBUFFER, egl_->fbo);
   glViewport(0, 0, w_, h_);
-  glClearColor(0.05f, 0.05f, 0.06f, 1);
+  glClearColor(kClearColor[0], kClearColor[1], kClearColor[2], kClearColor[3]);
   glClear(GL_COLOR_BUFFER_BIT);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  build_ms_ = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  submit_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
 }
 
 void HeadlessRenderer::finish() const { glFinish(); }

@@ -44,6 +44,11 @@ class HeadlessRenderer {
 
   // One frame of draw_frame(s) into the FBO; dt_s is the frame's ImGui delta time.
   void frame(AppState& s, double dt_s = 1.0 / 60.0);
+  // Where the last frame's time went, ms: building it (panels, decimation, ImGui) and submitting
+  // it to GL (the rasterizer runs on its own threads and may still be drawing when this returns).
+  double last_build_ms() const { return build_ms_; }
+  double last_submit_ms() const { return submit_ms_; }
+  std::size_t last_vertices() const { return vertices_; }
   Pixels pixels() const;
   void finish() const;  // glFinish: the frame is drawn
   int width() const { return w_; }
@@ -53,6 +58,8 @@ class HeadlessRenderer {
 
  private:
   int w_, h_;
+  double build_ms_ = 0, submit_ms_ = 0;
+  std::size_t vertices_ = 0;
   std::unique_ptr<Egl> egl_;
   std::unique_ptr<RoiTexture> roi_;
   UiServices services_;

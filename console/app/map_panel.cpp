@@ -25,7 +25,7 @@ void polygon(ImDrawList* dl, const MapView& v, const std::vector<Vec2>& pts, plo
   std::vector<ImVec2> p;
   for (const auto& w : pts) p.push_back(v.px(w));
   if (fill) dl->AddConvexPolyFilled(p.data(), static_cast<int>(p.size()), fill);
-  if (edge) dl->AddPolyline(p.data(), static_cast<int>(p.size()), edge, ImDrawFlags_Closed, 1.5f);
+  if (edge) dl->AddPolyline(p.data(), static_cast<int>(p.size()), edge, ImDrawFlags_Closed, 1.0f);
 }
 
 std::vector<Vec2> box(Vec2 c, double sx, double sy, double yaw) {
@@ -35,12 +35,12 @@ std::vector<Vec2> box(Vec2 c, double sx, double sy, double yaw) {
   return out;
 }
 
-// At most ~2000 vertices of a path up to index `end`.
+// At most ~600 vertices of a path up to index `end` (the map is a few hundred pixels wide).
 void path(ImDrawList* dl, const MapView& v, std::span<const double> t, std::span<const float> xs,
           std::span<const float> ys, const Pose2& anchor, std::size_t end, plot::Color color, float thick) {
   const std::size_t n = std::min({t.size(), xs.size(), ys.size(), end});
   if (n < 2) return;
-  const std::size_t stride = std::max<std::size_t>(1, n / 2000);
+  const std::size_t stride = std::max<std::size_t>(1, n / 600);
   std::vector<ImVec2> p;
   for (std::size_t i = 0; i < n; i += stride) p.push_back(v.px(body_to_world(anchor, Vec2{xs[i], ys[i]})));
   p.push_back(v.px(body_to_world(anchor, Vec2{xs[n - 1], ys[n - 1]})));
@@ -123,13 +123,13 @@ void draw_map(PanelContext& c, const PanelSpec& p, float w, float h) {
   const std::size_t all = t.size();
   const std::size_t cur = c.s.cursor_t ? plot::hold_index(t, *c.s.cursor_t).value_or(0) + 1 : all;
   const auto ox = d.telemetry.real("odom_x_m"), oy = d.telemetry.real("odom_y_m");
-  path(dl, v, t, ox, oy, start, all, rgb(80, 160, 255, 70), 1.5f);
+  path(dl, v, t, ox, oy, start, all, rgb(80, 160, 255, 70), 1.0f);
   path(dl, v, t, ox, oy, start, cur, rgb(80, 160, 255), 2.0f);
   const Pose2 world{{0, 0}, 0};
   std::optional<Pose2> robot;
   if (!tt.empty()) {
     const auto xs = d.truth.real("x_m"), ys = d.truth.real("y_m"), yaw = d.truth.real("yaw_deg");
-    path(dl, v, tt, xs, ys, world, tt.size(), rgb(255, 255, 255, 60), 1.5f);
+    path(dl, v, tt, xs, ys, world, tt.size(), rgb(255, 255, 255, 60), 1.0f);
     const std::size_t tcur = c.s.cursor_t ? plot::hold_index(tt, *c.s.cursor_t).value_or(0) + 1 : tt.size();
     path(dl, v, tt, xs, ys, world, tcur, rgb(255, 255, 255), 2.0f);
     const std::size_t i = std::min(tcur, tt.size()) - 1;

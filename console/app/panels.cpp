@@ -62,6 +62,12 @@ void finish(PanelContext& c, const PanelSpec& p) {
 
 std::span<const double> tel_t(const TrialData& d) { return d.telemetry.time(); }
 std::span<const float> tel(const TrialData& d, const char* name) { return d.telemetry.real(name); }
+const plot::MinMaxIndex* idx(const TrialData& d, const char* name) { return d.telemetry.index(name); }
+// a telemetry channel as a line, with its min/max index once it has one
+void tel_line(const TrialData& d, const char* label, const char* name, plot::Color c, plot::ValueMap map = {},
+              float thickness = 2.0f) {
+  plot::PlotLine(label, tel_t(d), tel(d, name), c, map, thickness, idx(d, name));
+}
 
 void draw_states(PanelContext& c, const PanelSpec& p, float h) {
   plot::PlotSpec sp = spec_for(c, p, "States", h);
@@ -105,9 +111,8 @@ void draw_pitch(PanelContext& c, const PanelSpec& p, float h) {
   if (!plot::BeginPlot(spec_for(c, p, "IMU pitch, deg (+ nose down)", h))) return;
   const TrialData& d = *c.data;
   const TrialContext& k = d.context;
-  plot::PlotLine("pitch", tel_t(d), tel(d, "imu_pitch_deg"), plot::palette(0));
-  plot::PlotLine("min + margin", tel_t(d), tel(d, "stair_min_pitch_deg"), kMarginColor,
-                 plot::ValueMap{1.0, k.recovery_margin_deg}, 1.0f);
+  tel_line(d, "pitch", "imu_pitch_deg", plot::palette(0));
+  tel_line(d, "min + margin", "stair_min_pitch_deg", kMarginColor, plot::ValueMap{1.0, k.recovery_margin_deg}, 1.0f);
   plot::DragLineY("pitch_deep", k.pitch_deep_deg, kPitchDeepColor, fmt::format("PITCH_DEEP {:g}", k.pitch_deep_deg).c_str());
   plot::DragLineY("nose_down", k.nose_down_deg, kNoseDownColor, fmt::format("nose-down +{:g}", k.nose_down_deg).c_str());
   finish(c, p);
@@ -125,9 +130,9 @@ void draw_feet(PanelContext& c, const PanelSpec& p, float h) {
                    rgb(90, 200, 90));
   }
   for (int f = 0; f < 4; ++f)
-    plot::PlotLine(kFootNames[static_cast<std::size_t>(f)], tel_t(d),
-                   tel(d, fmt::format("foot_force_{}", kFootNames[static_cast<std::size_t>(f)]).c_str()),
-                   plot::palette(f + 1), {}, 1.0f);
+    tel_line(d, kFootNames[static_cast<std::size_t>(f)],
+             fmt::format("foot_force_{}", kFootNames[static_cast<std::size_t>(f)]).c_str(), plot::palette(f + 1), {},
+             1.0f);
   plot::DragLineY("contact", d.context.contact_threshold, kContactColor,
                   fmt::format("contact {:g}", d.context.contact_threshold).c_str());
   finish(c, p);
@@ -136,9 +141,9 @@ void draw_feet(PanelContext& c, const PanelSpec& p, float h) {
 void draw_ranges(PanelContext& c, const PanelSpec& p, float h) {
   if (!plot::BeginPlot(spec_for(c, p, "Ranges, m", h))) return;
   const TrialData& d = *c.data;
-  plot::PlotLine("front", tel_t(d), tel(d, "range_front_m"), plot::palette(0));
-  plot::PlotLine("left", tel_t(d), tel(d, "range_left_m"), plot::palette(1));
-  plot::PlotLine("right", tel_t(d), tel(d, "range_right_m"), plot::palette(2));
+  tel_line(d, "front", "range_front_m", plot::palette(0));
+  tel_line(d, "left", "range_left_m", plot::palette(1));
+  tel_line(d, "right", "range_right_m", plot::palette(2));
   plot::DragLineY("corridor_threshold", d.context.corridor_threshold_m, rgb(255, 160, 0),
                   fmt::format("corridor < {:g}", d.context.corridor_threshold_m).c_str());
   if (d.context.corridor_half_width_m)
@@ -150,18 +155,19 @@ void draw_ranges(PanelContext& c, const PanelSpec& p, float h) {
 void draw_velocity(PanelContext& c, const PanelSpec& p, float h) {
   if (!plot::BeginPlot(spec_for(c, p, "Velocity: commanded vs measured", h))) return;
   const TrialData& d = *c.data;
-  plot::PlotLine("cmd vx m/s", tel_t(d), tel(d, "cmd_vx_mps"), plot::palette(0));
+  tel_line(d, "cmd vx m/s", "cmd_vx_mps", plot::palette(0));
   if (d.truth.ready() > 0)
-    plot::PlotLine("true vx m/s", d.truth.time(), d.truth.real("vx_mps"), plot::palette(1), {}, 1.0f);
-  plot::PlotLine("cmd vyaw rad/s", tel_t(d), tel(d, "cmd_vyaw_rps"), plot::palette(2));
-  plot::PlotLine("gyro z rad/s", tel_t(d), tel(d, "gyro_z_rps"), plot::palette(3), {}, 1.0f);
+    plot::PlotLine("true vx m/s", d.truth.time(), d.truth.real("vx_mps"), plot::palette(1), {}, 1.0f,
+                   d.truth.index("vx_mps"));
+  tel_line(d, "cmd vyaw rad/s", "cmd_vyaw_rps", plot::palette(2));
+  tel_line(d, "gyro z rad/s", "gyro_z_rps", plot::palette(3), {}, 1.0f);
   finish(c, p);
 }
 
 void draw_loop(PanelContext& c, const PanelSpec& p, float h) {
   if (!plot::BeginPlot(spec_for(c, p, "Loop period, ms", h))) return;
   const TrialData& d = *c.data;
-  plot::PlotLine("period ms", tel_t(d), tel(d, "loop_period_s"), plot::palette(6), plot::ValueMap{1000.0, 0.0});
+  tel_line(d, "period ms", "loop_period_s", plot::palette(6), plot::ValueMap{1000.0, 0.0});
   if (d.context.rate_hz > 0)
     plot::DragLineY("target", 1000.0 / d.context.rate_hz, rgb(255, 255, 255),
                     fmt::format("target {:.1f} ms ({:g} Hz)", 1000.0 / d.context.rate_hz, d.context.rate_hz).c_str());
@@ -177,7 +183,7 @@ void draw_channels(PanelContext& c, const PanelSpec& p, float h) {
     const StreamColumns& st = truth ? d.truth : d.telemetry;
     const std::string col = truth ? name.substr(6) : name;
     if (st.is_real(col))
-      plot::PlotLine(name.c_str(), st.time(), st.real(col), plot::palette(i++));
+      plot::PlotLine(name.c_str(), st.time(), st.real(col), plot::palette(i++), {}, 2.0f, st.index(col));
     else
       plot::PlotLine(name.c_str(), st.time(), st.integer(col), plot::palette(i++));
   }

@@ -16,5 +16,7 @@ struct UiServices {
 void draw_frame(AppState& s, const UiServices& services);
 // Dark style and sizes the console uses (once, after ImGui::CreateContext()).
 void apply_console_style();
+// The colour the renderer clears to: the console's background (its main window draws none).
+inline constexpr float kClearColor[4] = {0.08f, 0.085f, 0.1f, 1.0f};
 
 }  // namespace s2d::console

@@ -60,7 +60,7 @@ int run_window(AppState& s, const ConsoleOptions& o, std::optional<ScriptRunner>
       int fw = 0, fh = 0;
       glfwGetFramebufferSize(win, &fw, &fh);
       glViewport(0, 0, fw, fh);
-      glClearColor(0.05f, 0.05f, 0.06f, 1);
+      glClearColor(kClearColor[0], kClearColor[1], kClearColor[2], kClearColor[3]);
       glClear(GL_COLOR_BUFFER_BIT);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       if (shot_pending) {

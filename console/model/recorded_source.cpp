@@ -122,6 +122,7 @@ void RecordedSource::load(const std::string& db_path, std::int64_t id) {
     d_.events_ready.store(true, std::memory_order_release);
     load_stream<TelemetrySample>(d_.telemetry, db::telemetry_columns(),
                                  [&](db::TimeRange r) { return store.telemetry(id, r); }, stop_);
+    d_.telemetry.build_indexes();
     d_.telemetry_ms = ms_since(t0_);
     {
       const auto t = d_.telemetry.time();
@@ -134,6 +135,7 @@ void RecordedSource::load(const std::string& db_path, std::int64_t id) {
     d_.frames_ready.store(true, std::memory_order_release);
     load_stream<TruthSample>(d_.truth, db::truth_columns(), [&](db::TimeRange r) { return store.truth(id, r); },
                              stop_);
+    d_.truth.build_indexes();
   } catch (const std::exception& e) {
     d_.error = e.what();
   }

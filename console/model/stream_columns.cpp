@@ -11,7 +11,24 @@ void StreamColumns::allocate(std::vector<Column> columns, std::size_t capacity) 
   t_s_.assign(capacity, 0.0);
   reals_.assign(n_real, std::vector<float>(capacity));
   ints_.assign(n_int, std::vector<std::int16_t>(capacity));
+  indexes_.clear();
+  indexed_.store(false, std::memory_order_release);
   ready_.store(0, std::memory_order_release);
+}
+
+void StreamColumns::build_indexes() {
+  const std::size_t n = ready();
+  std::vector<plot::MinMaxIndex> ix;
+  for (const auto& r : reals_) ix.push_back(plot::build_minmax_index(std::span<const float>(r.data(), n)));
+  indexes_ = std::move(ix);
+  indexed_.store(true, std::memory_order_release);
+}
+
+const plot::MinMaxIndex* StreamColumns::index(std::string_view name) const {
+  if (!indexed_.load(std::memory_order_acquire)) return nullptr;
+  const int i = find(name);
+  if (i < 0 || !columns_[static_cast<std::size_t>(i)].real) return nullptr;
+  return &indexes_[columns_[static_cast<std::size_t>(i)].slot];
 }
 
 int StreamColumns::find(std::string_view name) const {
@@ -44,6 +61,8 @@ std::size_t StreamColumns::bytes_allocated() const {
   std::size_t b = t_s_.capacity() * sizeof(double);
   for (const auto& r : reals_) b += r.capacity() * sizeof(float);
   for (const auto& i : ints_) b += i.capacity() * sizeof(std::int16_t);
+  if (indexed_.load(std::memory_order_acquire))
+    for (const auto& x : indexes_) b += x.bytes();
   return b;
 }
 

@@ -12,6 +12,8 @@
 #include <string_view>
 #include <vector>
 
+#include "console/plot/decimate.hpp"
+
 namespace s2d::console {
 
 class StreamColumns {
@@ -34,14 +36,18 @@ class StreamColumns {
   std::span<const float> real(std::string_view name) const;
   std::span<const std::int16_t> integer(std::string_view name) const;
   bool is_real(std::string_view name) const;
+  // The channel's block min/max index (plot/decimate.hpp), once build_indexes() has run; else nullptr.
+  const plot::MinMaxIndex* index(std::string_view name) const;
 
   // Loader side: write row `i` (< capacity), then publish(n) once rows [0, n) are written.
   double* time_data() { return t_s_.data(); }
   float* real_data(std::size_t slot) { return reals_[slot].data(); }
   std::int16_t* integer_data(std::size_t slot) { return ints_[slot].data(); }
   void publish(std::size_t n) { ready_.store(n, std::memory_order_release); }
+  // Loader side, after the last publish: builds every real column's min/max index, then publishes it.
+  void build_indexes();
 
-  std::size_t bytes_allocated() const;  // heap bytes of the arrays
+  std::size_t bytes_allocated() const;  // heap bytes of the arrays and their indexes
   std::size_t raw_bytes(std::size_t rows) const;  // the same rows in the store's natural widths (int 1 byte)
 
  private:
@@ -49,7 +55,9 @@ class StreamColumns {
   std::vector<double> t_s_;
   std::vector<std::vector<float>> reals_;
   std::vector<std::vector<std::int16_t>> ints_;
+  std::vector<plot::MinMaxIndex> indexes_;  // per real slot
   std::atomic<std::size_t> ready_{0};
+  std::atomic<bool> indexed_{false};
 };
 
 }  // namespace s2d::console

@@ -28,11 +28,24 @@ struct Decimated {
   std::size_t visible_samples = 0;
 };
 
+// Block minima and maxima of a float channel at two levels (16 and 256 samples), so a column over
+// thousands of samples costs tens of reads: ~0.8 extra bytes a sample (a float is 4). Built once a
+// channel has loaded; NaN (missing) samples are left out of a block's min, max and count.
+struct MinMaxIndex {
+  static constexpr std::size_t kBlock1 = 16, kBlock2 = 256;
+  std::vector<float> min1, max1, min2, max2;
+  std::vector<std::uint8_t> count1;   // non-missing samples per 16-block
+  std::vector<std::uint16_t> count2;  // per 256-block
+  std::size_t bytes() const;
+};
+MinMaxIndex build_minmax_index(std::span<const float> v);
+
 // Samples t[i] (sorted ascending) with values v[i]; NaN values (missing) are skipped. `columns` is
-// the plot's width in pixels; column k covers [x.min + k*w, x.min + (k+1)*w). `map` is applied to
-// every value first.
+// the plot's width in pixels; column k holds the samples with floor((t - x.min) / x.span() * columns)
+// == k (the last column also takes t == x.max). `map` is applied to every value first. With an
+// `index` of v the result is the same, read from the blocks.
 Decimated decimate(std::span<const double> t, std::span<const float> v, Range x, int columns,
-                   ValueMap map = {});
+                   ValueMap map = {}, const MinMaxIndex* index = nullptr);
 // The same for integer channels (states, counters).
 Decimated decimate(std::span<const double> t, std::span<const std::int16_t> v, Range x, int columns,
                    ValueMap map = {});

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <type_traits>
 
 #include "console/plot/readout.hpp"
 
@@ -98,11 +99,56 @@ void draw_ticks(ImDrawList* dl, const Transform& T, bool y_ticks, bool x_ticks) 
   }
 }
 
+// Dense data (several samples per pixel column) is drawn as one vertical span per column, from the
+// column's min to its max, stretched to the previous column's last value so the trace stays
+// connected: two triangles a column, whatever the sample count. A software rasterizer pays per
+// triangle, and an anti-aliased polyline through first/min/max/last costs ~10 times more. Sparse
+// data (zoomed in) is an anti-aliased polyline through the samples.
 void draw_line(ImDrawList* dl, const Transform& T, const LineItem& l) {
+  const auto& cols = l.d.columns;
+  const bool dense = l.d.visible_samples > 2 * cols.size() && cols.size() > 1;
+  if (dense) {
+    const float w = std::max(1.0f, std::round(l.thickness));
+    // neighbouring columns that cover the same pixel rows merge into one rectangle (flat stretches
+    // of a signal cost two triangles, not two per column)
+    struct Span {
+      float x0, x1, y0, y1;
+    };
+    std::vector<Span> spans;
+    spans.reserve(cols.size());
+    std::vector<std::pair<ImVec2, ImVec2>> joins;  // sloped joins across empty columns and the edges
+    for (std::size_t i = 0; i < cols.size(); ++i) {
+      const Column& c = cols[i];
+      float lo = c.min, hi = c.max;
+      if (i > 0 && cols[i - 1].px == c.px - 1) {
+        lo = std::min(lo, cols[i - 1].last);
+        hi = std::max(hi, cols[i - 1].last);
+      } else if (i > 0) {
+        joins.push_back({v2(T.rect.x + cols[i - 1].px + 0.5f, T.y_to_px(cols[i - 1].last)),
+                         v2(T.rect.x + c.px + 0.5f, T.y_to_px(c.first))});
+      }
+      const float x = T.rect.x + c.px;
+      const float y0 = std::floor(T.y_to_px(hi)), y1 = std::floor(T.y_to_px(lo)) + 1;
+      if (!spans.empty() && spans.back().y0 == y0 && spans.back().y1 == y1 && spans.back().x1 >= x)
+        spans.back().x1 = x + w;
+      else
+        spans.push_back({x, x + w, y0, y1});
+    }
+    dl->PrimReserve(static_cast<int>(spans.size()) * 6, static_cast<int>(spans.size()) * 4);
+    for (const Span& sp : spans) dl->PrimRect(v2(sp.x0, sp.y0), v2(sp.x1, sp.y1), l.color);
+    if (l.d.has_before)
+      joins.push_back({v2(T.x_to_px(l.d.t_before), T.y_to_px(l.d.v_before)),
+                       v2(T.rect.x + cols.front().px + 0.5f, T.y_to_px(cols.front().first))});
+    if (l.d.has_after)
+      joins.push_back({v2(T.rect.x + cols.back().px + 0.5f, T.y_to_px(cols.back().last)),
+                       v2(T.x_to_px(l.d.t_after), T.y_to_px(l.d.v_after))});
+    for (const auto& [a, b] : joins) dl->AddLine(a, b, l.color, l.thickness);
+    return;
+  }
   std::vector<ImVec2> pts;
-  pts.reserve(l.d.columns.size() * 4 + 2);
+  pts.reserve(cols.size() * 4 + 2);
   if (l.d.has_before) pts.push_back(v2(T.x_to_px(l.d.t_before), T.y_to_px(l.d.v_before)));
-  for (const auto& c : l.d.columns) {
+  for (const auto& c : cols) {
     const float x = T.rect.x + c.px + 0.5f;
     pts.push_back(v2(x, T.y_to_px(c.first)));
     if (c.count > 1) {
@@ -115,12 +161,7 @@ void draw_line(ImDrawList* dl, const Transform& T, const LineItem& l) {
   }
   if (l.d.has_after) pts.push_back(v2(T.x_to_px(l.d.t_after), T.y_to_px(l.d.v_after)));
   if (pts.size() == 1) dl->AddRectFilled(pts[0], v2(pts[0].x + 2, pts[0].y + 2), l.color);
-  // ImGui's polyline allocates per call; keep batches moderate so big plots stay fast.
-  constexpr std::size_t kBatch = 4096;
-  for (std::size_t i = 0; i + 1 < pts.size(); i += kBatch - 1) {
-    const std::size_t n = std::min(kBatch, pts.size() - i);
-    dl->AddPolyline(pts.data() + i, static_cast<int>(n), l.color, ImDrawFlags_None, l.thickness);
-  }
+  if (pts.size() >= 2) dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), l.color, ImDrawFlags_None, l.thickness);
 }
 
 }  // namespace
@@ -154,9 +195,14 @@ bool BeginPlot(const PlotSpec& spec) {
 
 template <class V>
 static void add_line(const char* label, std::span<const double> t, std::span<const V> v, Color color, ValueMap map,
-                     float thickness) {
+                     float thickness, const MinMaxIndex* index) {
   if (!g.open) return;
-  LineItem l{label, decimate(t, v, g.spec.x, static_cast<int>(g.area.w), map), color, thickness, {}, {}};
+  Decimated d;
+  if constexpr (std::is_same_v<V, float>)
+    d = decimate(t, v, g.spec.x, static_cast<int>(g.area.w), map, index);
+  else
+    d = decimate(t, v, g.spec.x, static_cast<int>(g.area.w), map);
+  LineItem l{label, std::move(d), color, thickness, {}, {}};
   if (g.spec.cursor_t)
     if (auto a = hold_value(t, v, *g.spec.cursor_t)) l.at_a = map(*a);
   if (g.spec.cursor2_t)
@@ -165,12 +211,12 @@ static void add_line(const char* label, std::span<const double> t, std::span<con
 }
 
 void PlotLine(const char* label, std::span<const double> t, std::span<const float> v, Color color, ValueMap map,
-              float thickness) {
-  add_line(label, t, v, color, map, thickness);
+              float thickness, const MinMaxIndex* index) {
+  add_line(label, t, v, color, map, thickness, index);
 }
 void PlotLine(const char* label, std::span<const double> t, std::span<const std::int16_t> v, Color color,
               ValueMap map, float thickness) {
-  add_line(label, t, v, color, map, thickness);
+  add_line(label, t, v, color, map, thickness, nullptr);
 }
 
 void DragLineY(const char* id, double y, Color color, const char* label, bool fit, bool draggable) {
@@ -231,8 +277,9 @@ PlotInput EndPlot() {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const Rect& r = g.area;
   const ImVec2 a0 = v2(r.x, r.y), a1 = v2(r.x + r.w, r.y + r.h);
-  dl->AddRectFilled(v2(g.frame.x, g.frame.y), v2(g.frame.x + g.frame.w, g.frame.y + g.frame.h), rgb(24, 26, 30));
-  dl->AddRectFilled(a0, a1, rgb(14, 15, 18));
+  // no filled plot background (the window's clear colour shows through: one full-screen layer less
+  // for a software rasterizer), just the frame
+  dl->AddRect(v2(a0.x - 1, a0.y - 1), v2(a1.x + 1, a1.y + 1), rgb(60, 64, 72));
   dl->AddText(v2(g.frame.x + 4, g.frame.y + 1), rgb(230, 230, 230), s.title);
   if (s.cursor_t && s.cursor2_t) {
     char buf[64];
@@ -241,11 +288,24 @@ PlotInput EndPlot() {
   }
   draw_ticks(dl, T, !s.lanes, s.show_x_ticks);
   dl->PushClipRect(a0, a1, true);
-  for (const auto& sh : g.shades)
-    for (const auto& i : sh.intervals)
-      dl->AddRectFilled(v2(std::max(r.x, T.x_to_px(i.t0_s)), r.y),
-                        v2(std::max(std::min(r.x + r.w, T.x_to_px(i.t1_s)), T.x_to_px(i.t0_s) + 1), r.y + r.h),
-                        sh.color);
+  for (const auto& sh : g.shades) {
+    // intervals closer than a pixel merge into one rectangle (one blended pass per pixel)
+    float x0 = 0, x1 = -1;
+    const auto flush = [&] {
+      if (x1 > x0) dl->AddRectFilled(v2(x0, r.y), v2(x1, r.y + r.h), sh.color);
+    };
+    for (const auto& i : sh.intervals) {
+      const float a = std::floor(std::max(r.x, T.x_to_px(i.t0_s)));
+      const float b = std::max(a + 1, std::ceil(std::min(r.x + r.w, T.x_to_px(i.t1_s))));
+      if (a <= x1) {
+        x1 = std::max(x1, b);
+        continue;
+      }
+      flush();
+      x0 = a, x1 = b;
+    }
+    flush();
+  }
   for (const auto& l : g.lanes) {
     const float lane_h = r.h / static_cast<float>(l.lanes);
     const float y0 = r.y + lane_h * l.lane + 1, y1 = r.y + lane_h * (l.lane + 1) - 1;

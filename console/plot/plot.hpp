@@ -59,11 +59,11 @@ struct PlotInput {
 
 bool BeginPlot(const PlotSpec& spec);
 // A line through (t[i], map(v[i])), decimated per pixel column; its zero-order-hold value at the
-// cursors goes to the legend.
+// cursors goes to the legend. Integer thicknesses take ImGui's textured-line fast path.
 void PlotLine(const char* label, std::span<const double> t, std::span<const float> v, Color color,
-              ValueMap map = {}, float thickness = 1.5f);
+              ValueMap map = {}, float thickness = 2.0f, const MinMaxIndex* index = nullptr);
 void PlotLine(const char* label, std::span<const double> t, std::span<const std::int16_t> v, Color color,
-              ValueMap map = {}, float thickness = 1.5f);
+              ValueMap map = {}, float thickness = 2.0f);
 // A horizontal reference line at y (drawn 1 px on row Transform::y_row(y)); `fit` includes it in
 // the y autoscale; `draggable` lets the user move it (reported in PlotInput::dragged_line).
 void DragLineY(const char* id, double y, Color color, const char* label, bool fit = true, bool draggable = false);

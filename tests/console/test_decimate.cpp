@@ -64,6 +64,44 @@ TEST(Decimate, KeepsEveryColumnsMinAndMaxOverAMillionPoints) {
   EXPECT_EQ(lo, -55);
 }
 
+TEST(Decimate, TheBlockIndexGivesExactlyTheSameColumns) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-1, 1);
+  const std::size_t n = 1'000'003;  // not a multiple of the block sizes
+  std::vector<double> t(n);
+  std::vector<float> v(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    t[i] = 3.0 + i * 0.002;
+    v[i] = u(rng);
+    if (i % 1009 == 0) v[i] = std::numeric_limits<float>::quiet_NaN();  // missing samples
+    if (i % 65537 == 0) v[i] = 90;
+  }
+  for (std::size_t i = 5000; i < 5300; ++i) v[i] = std::numeric_limits<float>::quiet_NaN();  // a whole block missing
+  const MinMaxIndex ix = build_minmax_index(v);
+  EXPECT_LT(ix.bytes(), n);  // well under a byte a sample
+  for (const Range x : {Range{0, 2100}, Range{3.0, 2003.0}, Range{13.1, 13.9}, Range{500.01, 1700.3}}) {
+    for (const ValueMap m : {ValueMap{}, ValueMap{-1000, 5}}) {
+      for (const int cols : {1, 777, 1600}) {
+        const Decimated a = decimate(t, v, x, cols, m);
+        const Decimated b = decimate(t, v, x, cols, m, &ix);
+        ASSERT_EQ(a.columns.size(), b.columns.size()) << x.min << " " << cols;
+        for (std::size_t k = 0; k < a.columns.size(); ++k) {
+          const Column &p = a.columns[k], &q = b.columns[k];
+          ASSERT_EQ(p.px, q.px);
+          ASSERT_EQ(p.min, q.min) << "column " << p.px;
+          ASSERT_EQ(p.max, q.max) << "column " << p.px;
+          ASSERT_EQ(p.first, q.first);
+          ASSERT_EQ(p.last, q.last);
+          ASSERT_EQ(p.count, q.count);
+        }
+        EXPECT_EQ(a.visible_samples, b.visible_samples);
+        EXPECT_EQ(a.v_before, b.v_before);
+        EXPECT_EQ(a.v_after, b.v_after);
+      }
+    }
+  }
+}
+
 TEST(Decimate, FirstAndLastJoinNeighboursAndEdgesReachOutside) {
   const std::vector<double> t{0, 1, 2, 3, 4, 5, 6};
   const std::vector<float> v{10, 1, 5, 3, 7, 2, 20};
