@@ -74,7 +74,7 @@ void draw_status(AppState& s) {
   left += fmt::format("view {:.3f}..{:.3f} s", s.view.min, s.view.max);
   if (s.cursor_t) left += fmt::format("  A {:.3f} s", *s.cursor_t);
   if (s.cursor2_t) left += fmt::format("  B {:.3f} s", *s.cursor2_t);
-  if (s.cursor_t && s.cursor2_t) left += fmt::format("  dt {:.3f} s", *s.cursor2_t - *s.cursor_t);
+  if (s.cursor_t && s.cursor2_t) left += fmt::format("  B-A {:.3f} s", *s.cursor2_t - *s.cursor_t);
   left += fmt::format("  layout {}", s.layout.name);
   ImGui::TextUnformatted(left.c_str());
   if (!s.status.empty()) {
@@ -212,11 +212,27 @@ void draw_browser(AppState& s, float width, float height) {
   const ImGuiTableFlags flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_ScrollX | ImGuiTableFlags_RowBg |
                                 ImGuiTableFlags_Sortable | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_Resizable;
   const float table_h = std::max(50.0f, height - ImGui::GetCursorPosY());
-  if (!ImGui::BeginTable("trials", 10, flags, ImVec2(0, table_h))) return;
+  if (!ImGui::BeginTable("trials", 10, flags | ImGuiTableFlags_SizingFixedFit, ImVec2(0, table_h))) return;
   ImGui::TableSetupScrollFreeze(1, 1);
-  const char* heads[] = {"id", "campaign", "kind", "cadence", "rate", "seed", "status", "trace", "truth", "operator"};
+  // labels next to the trial's identity; campaign last (long names)
+  struct Col {
+    const char* head;
+    SortKey key;
+  };
+  static const Col cols[] = {{"id", SortKey::id},
+                             {"kind", SortKey::kind},
+                             {"cadence", SortKey::cadence},
+                             {"Hz", SortKey::rate},
+                             {"seed", SortKey::seed},
+                             {"status", SortKey::status},
+                             {"trace", SortKey::trace_criterion},
+                             {"truth", SortKey::ground_truth},
+                             {"operator", SortKey::operator_label},
+                             {"campaign", SortKey::campaign}};
   for (int i = 0; i < 10; ++i)
-    ImGui::TableSetupColumn(heads[i], i == 0 ? (ImGuiTableColumnFlags_DefaultSort | ImGuiTableColumnFlags_PreferSortDescending) : 0, 0.0f, static_cast<ImGuiID>(i));
+    ImGui::TableSetupColumn(cols[i].head,
+                            i == 0 ? (ImGuiTableColumnFlags_DefaultSort | ImGuiTableColumnFlags_PreferSortDescending) : 0,
+                            0.0f, static_cast<ImGuiID>(cols[i].key));
   ImGui::TableHeadersRow();
   if (ImGuiTableSortSpecs* spec = ImGui::TableGetSortSpecs(); spec && spec->SpecsDirty && spec->SpecsCount > 0) {
     set_sort(s, static_cast<SortKey>(spec->Specs[0].ColumnUserID),
@@ -233,11 +249,15 @@ void draw_browser(AppState& s, float width, float height) {
       select_trial(s, r.info.id);
     const std::string rate_s = r.rate_hz ? fmt::format("{:g}", *r.rate_hz) : "";
     const std::string seed_s = fmt::format("{}", r.info.seed);
-    const std::string cells[] = {r.info.campaign,         r.info.kind,
-                                 r.cadence,               rate_s,
-                                 seed_s,                  db::to_string(r.info.status),
-                                 r.label("trace_criterion"), r.label("ground_truth"),
-                                 r.label("operator")};
+    const std::string cells[] = {r.info.kind,
+                                 r.cadence,
+                                 rate_s,
+                                 seed_s,
+                                 db::to_string(r.info.status),
+                                 r.label("trace_criterion"),
+                                 r.label("ground_truth"),
+                                 r.label("operator"),
+                                 r.info.campaign.empty() ? std::string() : r.info.campaign + " " + r.info.cell_key};
     for (const auto& cell : cells) {
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(cell.c_str());

@@ -24,7 +24,7 @@ void write_png(const Pixels& p, const std::string& path) {
   cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
   bool ok = false;
   try {
-    ok = cv::imwrite(path, bgr);
+    ok = cv::imwrite(path, bgr, {cv::IMWRITE_PNG_COMPRESSION, 9});  // screenshots get committed: small
   } catch (const cv::Exception& e) {
     throw ConfigError(fmt::format("{}: cannot write the PNG: {}", path, e.what()));
   }

@@ -71,7 +71,8 @@ void draw_map(PanelContext& c, const PanelSpec& p, float w, float h) {
   }
   for (const auto& wall : course.walls) grow(wall.from_m), grow(wall.to_m);
   for (const auto& o : course.obstacles) grow(o.center_m);
-  if (course.track && course.route.size() != 1) for (const auto& q : course.track->points_m) grow(q);
+  if (course.track && course.route.size() != 1)
+    for (double a = course.track->begin_m; a <= course.track->end_m; a += 0.25) grow(course.track->point_at(a));
   {
     const auto tt = d.truth.time();
     if (!tt.empty()) {
@@ -101,11 +102,12 @@ void draw_map(PanelContext& c, const PanelSpec& p, float w, float h) {
       const int g = 70 + 30 * static_cast<int>(i);
       polygon(dl, v, box(course.platform->center_m, l.size_m, l.size_m, 0), rgb(g, g, g + 10), rgb(20, 20, 20));
     }
-  if (course.track) {
+  if (course.track) {  // the laid part of the tape
     std::vector<ImVec2> tp;
-    for (const auto& q : course.track->points_m) tp.push_back(v.px(q));
-    dl->AddPolyline(tp.data(), static_cast<int>(tp.size()), rgb(15, 15, 15), ImDrawFlags_None,
-                    std::max(1.0f, static_cast<float>(course.track->width_m) * scale));
+    const Track& tr = *course.track;
+    for (double a = tr.begin_m; a < tr.end_m + 0.025; a += 0.05) tp.push_back(v.px(tr.point_at(std::min(a, tr.end_m))));
+    dl->AddPolyline(tp.data(), static_cast<int>(tp.size()), rgb(20, 20, 20), ImDrawFlags_None,
+                    std::max(1.0f, std::round(static_cast<float>(tr.width_m) * scale)));
   }
   for (const auto& wall : course.walls)
     dl->AddLine(v.px(wall.from_m), v.px(wall.to_m), rgb(230, 200, 120),

@@ -198,7 +198,7 @@ void draw_roi(PanelContext& c, const PanelSpec& p, float w, float h) {
     return;
   }
   if (d.frame_t_s.empty()) {
-    ImGui::TextDisabled("no ROI frames in this trial (%s trials record none by default)", d.info.kind.c_str());
+    ImGui::TextDisabled("no ROI frames recorded in this %s trial", d.info.kind.c_str());
     return;
   }
   const RoiImage* img = c.s.cursor_t ? c.s.source->frame_at(*c.s.cursor_t) : nullptr;

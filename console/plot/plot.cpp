@@ -283,7 +283,7 @@ PlotInput EndPlot() {
   dl->AddText(v2(g.frame.x + 4, g.frame.y + 1), rgb(230, 230, 230), s.title);
   if (s.cursor_t && s.cursor2_t) {
     char buf[64];
-    std::snprintf(buf, sizeof buf, "dt = %.3f s", *s.cursor2_t - *s.cursor_t);
+    std::snprintf(buf, sizeof buf, "B-A = %.3f s", *s.cursor2_t - *s.cursor_t);
     dl->AddText(v2(r.x + r.w - ImGui::CalcTextSize(buf).x - 4, g.frame.y + 1), kCursor2Color, buf);
   }
   draw_ticks(dl, T, !s.lanes, s.show_x_ticks);
@@ -367,7 +367,7 @@ PlotInput EndPlot() {
       std::string text = l.label;
       if (l.at_a) fmt_value(va, sizeof va, *l.at_a), text += std::string("  A ") + va;
       if (l.at_b) fmt_value(vb, sizeof vb, *l.at_b), text += std::string("  B ") + vb;
-      if (l.at_a && l.at_b) fmt_value(vd, sizeof vd, *l.at_b - *l.at_a), text += std::string("  d ") + vd;
+      if (l.at_a && l.at_b) fmt_value(vd, sizeof vd, *l.at_b - *l.at_a), text += std::string("  B-A ") + vd;
       std::snprintf(buf, sizeof buf, "%s", text.c_str());
       const ImVec2 ts = ImGui::CalcTextSize(buf);
       dl->AddRectFilled(v2(r.x + 3, ly - 1), v2(r.x + 18 + ts.x, ly + ts.y), rgb(0, 0, 0, 150));

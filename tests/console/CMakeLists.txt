@@ -1,7 +1,7 @@
 # The operator console: plot engine and actions as pure functions, layouts and scripts, and a real
 # headless (EGL) screenshot of a recorded stair trial checked by the plot's own transforms.
 add_library(s2d_console_test_support STATIC console_fixture.cpp)
-target_link_libraries(s2d_console_test_support PUBLIC s2d_loop s2d_db fmt::fmt)
+target_link_libraries(s2d_console_test_support PUBLIC s2d_loop s2d_db s2d_labels fmt::fmt)
 
 s2d_add_test(test_console_plot
   SOURCES test_decimate.cpp test_readout.cpp

@@ -10,6 +10,8 @@
 #include "agent/loop/trial_options.hpp"
 #include "agent/sim/robot_model.hpp"
 #include "db/recorder.hpp"
+#include "db/trial_store.hpp"
+#include "shared/analysis/labels/stair_labels.hpp"
 #include "shared/course/course.hpp"
 
 namespace s2d::console::test {
@@ -49,6 +51,14 @@ RecordedTrial record_lockstep_trial(const std::string& db_path, const std::strin
   for (auto& f : rec.roi_frames) r.record(db::RoiFrame{f.t_s, f.width_px, f.height_px, f.encoding, std::move(f.bytes)});
   const auto p = r.finish(db::TrialStatus::finished, "test");
   if (p.dropped.telemetry || p.rejected.telemetry) throw std::runtime_error("recorder lost telemetry rows");
+  if (kind == "stair") {  // the labels the browser shows, as a campaign would add them
+    auto store = db::TrialStore::open(db_path, db::TrialStore::Access::read_write);
+    const StairTraceLabel l = stair_trace_label(rec.telemetry);
+    const std::string trace = !l.stair_seen || l.arrival_t_s < 0 ? "non_arrival" : l.overshoot ? "overshoot" : "safe";
+    store.add_label(r.trial_id(), "trace_criterion", "test", trace, "");
+    if (const auto truth = stair_truth_outcome(rec.telemetry, rec.truth))
+      store.add_label(r.trial_id(), "ground_truth", "sim", *truth, "");
+  }
   return {r.trial_id(), rec.duration_s, rec.telemetry.size()};
 }
 

@@ -96,7 +96,8 @@ TEST_F(Screenshot, ThresholdRowCursorColumnAndLinkedPanelsAreWhereTheTransformSa
   EXPECT_LE(T.y.min, k.pitch_deep_deg);  // the autoscale includes both thresholds
   EXPECT_GE(T.y.max, k.nose_down_deg);
   const int row = T.y_row(k.nose_down_deg);
-  const int x0 = static_cast<int>(T.rect.x + T.rect.w * 0.5f), x1 = static_cast<int>(T.rect.x + T.rect.w) - 1;
+  // the middle of the plot: clear of the legend (top left) and of the line's label (right end)
+  const int x0 = static_cast<int>(T.rect.x + T.rect.w * 0.45f), x1 = static_cast<int>(T.rect.x + T.rect.w * 0.8f);
   EXPECT_GT(row_fraction(p, row, x0, x1, kNoseDown), 0.8) << "row " << row;
   EXPECT_LT(row_fraction(p, row - 3, x0, x1, kNoseDown), 0.05);  // only that row
   EXPECT_LT(row_fraction(p, row + 3, x0, x1, kNoseDown), 0.05);
