@@ -10,11 +10,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <thread>
 
 #include "console/app/actions.hpp"
 #include "console/app/gl_render.hpp"
 #include "console/app/run_modes.hpp"
 #include "db/recorder.hpp"
+#include "db/trial_store.hpp"
 
 namespace s2d::console {
 namespace {
@@ -131,10 +133,14 @@ int run_bench(const ConsoleOptions& o) {
   select_trial(s, id);
   int load_frames = 0;
   double first_rows_ms = -1;
-  while (!s.source->complete()) {
+  auto next_frame = Clock::now();
+  while (!s.source->complete()) {  // paced like the window (60 frames/s), so the loader gets its share
     r.frame(s);
+    r.finish();
     ++load_frames;
     if (first_rows_ms < 0 && s.source->data().telemetry.ready() > 0) first_rows_ms = ms(t_open, Clock::now());
+    next_frame += std::chrono::microseconds(16667);
+    while (!s.source->complete() && Clock::now() < next_frame) std::this_thread::sleep_for(std::chrono::microseconds(500));
   }
   r.frame(s);  // the first frame that draws all of it (on_frame fitted the view)
   r.finish();
@@ -146,6 +152,13 @@ int run_bench(const ConsoleOptions& o) {
       ms(t_open, t_shown), d.telemetry_ms, d.complete_ms, load_frames, first_rows_ms);
   std::cout << fmt::format("bench: {} of {} rows shown, view {:.1f}..{:.1f} s\n", d.telemetry.ready(), n, s.view.min,
                            s.view.max);
+  {  // the store's own read of every row, for comparison (what the row-per-sample schema costs)
+    const auto store = db::TrialStore::open(db_path, db::TrialStore::Access::read_only);
+    const auto t0 = Clock::now();
+    const auto rows = store.telemetry(id);
+    std::cout << fmt::format("bench: TrialStore::telemetry() alone: {} rows in {:.0f} ms ({:.0f}k rows/s)\n", rows.size(),
+                             ms(t0, Clock::now()), rows.size() / ms(t0, Clock::now()));
+  }
 
   // panning: the whole trial in view (every sample decimated each frame), then a 60 s window
   for (const double span_s : {s.view.span(), 60.0}) {

@@ -28,30 +28,33 @@ plot::Color event_color(const std::string& kind) {
 
 char g_save_name[64] = "my_layout";
 
-void draw_menu(AppState& s) {
+void draw_menu(AppState& s, Actions& act) {
   if (!ImGui::BeginMenuBar()) return;
   if (ImGui::BeginMenu("Trial")) {
-    if (ImGui::MenuItem("Refresh trial list")) refresh_trials(s);
-    if (ImGui::MenuItem("Fit whole trial", "F")) fit(s);
-    if (ImGui::MenuItem("Clear cursor B", nullptr, false, s.cursor2_t.has_value())) set_cursor2(s, std::nullopt);
+    if (ImGui::MenuItem("Refresh trial list")) act.push_back([](AppState& st) { refresh_trials(st); });
+    if (ImGui::MenuItem("Fit whole trial", "F")) act.push_back([](AppState& st) { fit(st); });
+    if (ImGui::MenuItem("Clear cursor B", nullptr, false, s.cursor2_t.has_value()))
+      act.push_back([](AppState& st) { set_cursor2(st, std::nullopt); });
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit")) quit(s);
+    if (ImGui::MenuItem("Quit")) act.push_back([](AppState& st) { quit(st); });
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Layout")) {
     for (const auto& [name, l] : s.layouts)
-      if (ImGui::MenuItem(name.c_str(), nullptr, s.layout.name == name)) set_layout(s, name);
+      if (ImGui::MenuItem(name.c_str(), nullptr, s.layout.name == name))
+        act.push_back([n = name](AppState& st) { set_layout(st, n); });
     ImGui::Separator();
     ImGui::InputText("##savename", g_save_name, sizeof g_save_name);
     ImGui::SameLine();
-    if (ImGui::Button("Save as")) save_layout(s, g_save_name);
+    if (ImGui::Button("Save as")) act.push_back([n = std::string(g_save_name)](AppState& st) { save_layout(st, n); });
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Panels")) {
     for (auto& col : s.layout.columns)
       for (auto& p : col.panels) {
         bool v = p.visible;
-        if (ImGui::Checkbox(p.id.c_str(), &v)) set_panel_visible(s, p.id, v);
+        if (ImGui::Checkbox(p.id.c_str(), &v))
+          act.push_back([id = p.id, v](AppState& st) { set_panel_visible(st, id, v); });
       }
     ImGui::EndMenu();
   }
@@ -84,11 +87,13 @@ void draw_status(AppState& s) {
   }
 }
 
-void handle_keys(AppState& s) {
+void handle_keys(Actions& act) {
   if (ImGui::GetIO().WantTextInput) return;
-  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) pan(s, -0.1 * s.view.span());
-  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) pan(s, 0.1 * s.view.span());
-  if (ImGui::IsKeyPressed('F')) fit(s);
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow)))
+    act.push_back([](AppState& st) { pan(st, -0.1 * st.view.span()); });
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow)))
+    act.push_back([](AppState& st) { pan(st, 0.1 * st.view.span()); });
+  if (ImGui::IsKeyPressed('F')) act.push_back([](AppState& st) { fit(st); });
 }
 
 }  // namespace
@@ -116,9 +121,10 @@ void draw_frame(AppState& s, const UiServices& services) {
   ImGui::Begin("s2d-console", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_MenuBar | ImGuiWindowFlags_NoBackground |
                    ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoScrollWithMouse);
-  try {
-    draw_menu(s);
-    handle_keys(s);
+  Actions actions;
+  {
+    draw_menu(s, actions);
+    handle_keys(actions);
     const float status_h = ImGui::GetTextLineHeightWithSpacing() + 2;
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float body_h = avail.y - status_h;
@@ -126,12 +132,12 @@ void draw_frame(AppState& s, const UiServices& services) {
     if (s.layout.browser) {
       const float bw = std::min(390.0f, avail.x * 0.3f);
       ImGui::BeginChild("browser", ImVec2(bw, body_h), true);
-      draw_browser(s, bw - 8, body_h - 8);
+      draw_browser(s, actions, bw - 8, body_h - 8);
       ImGui::EndChild();
       ImGui::SameLine();
       x_left = bw + ImGui::GetStyle().ItemSpacing.x;
     }
-    PanelContext c{s, services, s.source ? &s.source->data() : nullptr, {}};
+    PanelContext c{s, services, actions, s.source ? &s.source->data() : nullptr, {}};
     if (c.data && c.data->events_ready.load(std::memory_order_acquire))
       for (const auto& e : c.data->events)
         c.events.push_back({e.t_s, e.kind, e.detail, event_color(e.kind)});
@@ -161,14 +167,19 @@ void draw_frame(AppState& s, const UiServices& services) {
       ImGui::EndChild();
     }
     draw_status(s);
-  } catch (const std::exception& e) {  // an action the user triggered could not be done
-    s.status = e.what();
-    s.status_error = true;
   }
   ImGui::End();
+  for (const auto& a : actions) {
+    try {
+      a(s);
+    } catch (const std::exception& e) {  // an action the user triggered could not be done
+      s.status = e.what();
+      s.status_error = true;
+    }
+  }
 }
 
-void draw_browser(AppState& s, float width, float height) {
+void draw_browser(AppState& s, Actions& act, float width, float height) {
   (void)width;
   ImGui::Text("Trials in %s", s.db_path.c_str());
   TrialFilter f = s.filter;
@@ -205,7 +216,7 @@ void draw_browser(AppState& s, float width, float height) {
   int seed = static_cast<int>(f.seed.value_or(-1));
   ImGui::SetNextItemWidth(110);
   if (ImGui::InputInt("seed (-1 any)", &seed, 0)) f.seed = seed >= 0 ? std::optional<std::int64_t>(seed) : std::nullopt, changed = true;
-  if (changed) set_filter(s, f);
+  if (changed) act.push_back([f](AppState& st) { set_filter(st, f); });
 
   const std::vector<std::size_t> rows = browse(s.trials, s.filter, s.sort, s.sort_ascending);
   ImGui::Text("%zu of %zu trials", rows.size(), s.trials.size());
@@ -235,8 +246,10 @@ void draw_browser(AppState& s, float width, float height) {
                             0.0f, static_cast<ImGuiID>(cols[i].key));
   ImGui::TableHeadersRow();
   if (ImGuiTableSortSpecs* spec = ImGui::TableGetSortSpecs(); spec && spec->SpecsDirty && spec->SpecsCount > 0) {
-    set_sort(s, static_cast<SortKey>(spec->Specs[0].ColumnUserID),
-             spec->Specs[0].SortDirection == ImGuiSortDirection_Ascending);
+    act.push_back([key = static_cast<SortKey>(spec->Specs[0].ColumnUserID),
+                   asc = spec->Specs[0].SortDirection == ImGuiSortDirection_Ascending](AppState& st) {
+      set_sort(st, key, asc);
+    });
     spec->SpecsDirty = false;
   }
   for (const std::size_t i : rows) {
@@ -246,7 +259,7 @@ void draw_browser(AppState& s, float width, float height) {
     char id[32];
     std::snprintf(id, sizeof id, "%lld", static_cast<long long>(r.info.id));
     if (ImGui::Selectable(id, s.selected_trial == r.info.id, ImGuiSelectableFlags_SpanAllColumns))
-      select_trial(s, r.info.id);
+      act.push_back([tid = r.info.id](AppState& st) { select_trial(st, tid); });
     const std::string rate_s = r.rate_hz ? fmt::format("{:g}", *r.rate_hz) : "";
     const std::string seed_s = fmt::format("{}", r.info.seed);
     const std::string cells[] = {r.info.kind,

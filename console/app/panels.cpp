@@ -57,7 +57,7 @@ void finish(PanelContext& c, const PanelSpec& p) {
   plot::PlotEvents(c.events);
   const plot::PlotInput in = plot::EndPlot();
   c.s.report.plots[p.id] = in.transform;
-  apply(c.s, p.id, in);
+  c.actions.push_back([in, id = p.id](AppState& s) { apply(s, id, in); });
 }
 
 std::span<const double> tel_t(const TrialData& d) { return d.telemetry.time(); }
@@ -239,7 +239,8 @@ void draw_events(PanelContext& c, const PanelSpec& p, float h) {
     ImGui::TableNextColumn();
     char label[32];
     std::snprintf(label, sizeof label, "%.3f##ev%zu", e.t_s, i);
-    if (ImGui::Selectable(label, i == held, ImGuiSelectableFlags_SpanAllColumns)) set_cursor(c.s, e.t_s);
+    if (ImGui::Selectable(label, i == held, ImGuiSelectableFlags_SpanAllColumns))
+      c.actions.push_back([t = e.t_s](AppState& s) { set_cursor(s, t); });
     ImGui::TableNextColumn();
     ImGui::TextUnformatted(e.kind.c_str());
     ImGui::TableNextColumn();

@@ -67,6 +67,19 @@ void check_values(const ScriptStep& s) {
       throw ConfigError(fmt::format("{}: visible: expected true or false, found '{}'", w, v));
     if (k == "order" && v != "asc" && v != "desc")
       throw ConfigError(fmt::format("{}: order: expected asc or desc, found '{}'", w, v));
+    const auto one_of = [&](std::initializer_list<const char*> allowed) {
+      std::string list;
+      for (const char* a : allowed) {
+        if (v == a) return;
+        list += (list.empty() ? "" : " | ") + std::string(a);
+      }
+      throw ConfigError(fmt::format("{}: {}: '{}' is not one of {}", w, k, v, list));
+    };
+    if (s.verb == "filter" && k == "kind") one_of({"stair", "corridor", "line", "e2e"});
+    if (s.verb == "filter" && k == "cadence") one_of({"settle", "continuous"});
+    if (s.verb == "filter" && k == "status") one_of({"running", "finished", "aborted", "interrupted"});
+    if (s.verb == "filter" && k == "source")
+      one_of({"trace_criterion", "trace_pitch_only", "operator", "blind_coder", "ground_truth"});
     if (k == "by" && !parse_sort_key(v)) {
       std::string keys;
       for (const auto& n : sort_key_names()) keys += (keys.empty() ? "" : " | ") + n;

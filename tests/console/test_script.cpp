@@ -51,6 +51,8 @@ TEST(Script, BadLinesNameFileLineAndField) {
   EXPECT_EQ(refusal("at 1 select trial=-2\n"), "demo.actions:1: trial: must be >= 0, found -2");
   EXPECT_NE(refusal("at 1 dance\n").find("unknown action 'dance'"), std::string::npos);
   EXPECT_NE(refusal("at 1 sort by=colour\n").find("by: unknown sort key 'colour'"), std::string::npos);
+  EXPECT_EQ(refusal("at 1 filter kind=stairs\n"),
+            "demo.actions:1: kind: 'stairs' is not one of stair | corridor | line | e2e");
 }
 
 TEST(Script, LiveActionsAreRefusedUntilTheConsoleJoinsADomain) {
