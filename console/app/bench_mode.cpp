@@ -131,6 +131,7 @@ int run_bench(const ConsoleOptions& o) {
   // open -> every panel shows the whole trial (the console keeps drawing while it loads)
   const auto t_open = Clock::now();
   select_trial(s, id);
+  const double select_ms = ms(t_open, Clock::now());  // the UI thread's part: trial row, labels, parameters, course
   int load_frames = 0;
   double first_rows_ms = -1;
   auto next_frame = Clock::now();
@@ -148,12 +149,14 @@ int run_bench(const ConsoleOptions& o) {
   const TrialData& d = s.source->data();
   std::cout << fmt::format(
       "bench: open -> whole trial in every panel: {:.0f} ms (telemetry read {:.0f} ms, all streams {:.0f} ms; "
-      "{} frames drawn while loading, the first rows on screen after {:.0f} ms)\n",
-      ms(t_open, t_shown), d.telemetry_ms, d.complete_ms, load_frames, first_rows_ms);
+      "{} frames drawn while loading, the first rows on screen after {:.0f} ms; select_trial returned after {:.0f} ms)\n",
+      ms(t_open, t_shown), d.telemetry_ms, d.complete_ms, load_frames, first_rows_ms, select_ms);
   std::cout << fmt::format("bench: {} of {} rows shown, view {:.1f}..{:.1f} s\n", d.telemetry.ready(), n, s.view.min,
                            s.view.max);
   {  // the store's own read of every row, for comparison (what the row-per-sample schema costs)
+    const auto t_o = Clock::now();
     const auto store = db::TrialStore::open(db_path, db::TrialStore::Access::read_only);
+    std::cout << fmt::format("bench: TrialStore::open(read_only): {:.1f} ms\n", ms(t_o, Clock::now()));
     const auto t0 = Clock::now();
     const auto rows = store.telemetry(id);
     std::cout << fmt::format("bench: TrialStore::telemetry() alone: {} rows in {:.0f} ms ({:.0f}k rows/s)\n", rows.size(),

@@ -8,9 +8,12 @@ void StreamColumns::allocate(std::vector<Column> columns, std::size_t capacity) 
   columns_ = std::move(columns);
   std::size_t n_real = 0, n_int = 0;
   for (auto& c : columns_) c.slot = c.real ? n_real++ : n_int++;
-  t_s_.assign(capacity, 0.0);
-  reals_.assign(n_real, std::vector<float>(capacity));
-  ints_.assign(n_int, std::vector<std::int16_t>(capacity));
+  capacity_ = capacity;
+  t_s_.reset(new double[capacity]);
+  reals_.clear();
+  ints_.clear();
+  for (std::size_t i = 0; i < n_real; ++i) reals_.emplace_back(new float[capacity]);
+  for (std::size_t i = 0; i < n_int; ++i) ints_.emplace_back(new std::int16_t[capacity]);
   indexes_.clear();
   indexed_.store(false, std::memory_order_release);
   ready_.store(0, std::memory_order_release);
@@ -19,7 +22,7 @@ void StreamColumns::allocate(std::vector<Column> columns, std::size_t capacity) 
 void StreamColumns::build_indexes() {
   const std::size_t n = ready();
   std::vector<plot::MinMaxIndex> ix;
-  for (const auto& r : reals_) ix.push_back(plot::build_minmax_index(std::span<const float>(r.data(), n)));
+  for (const auto& r : reals_) ix.push_back(plot::build_minmax_index(std::span<const float>(r.get(), n)));
   indexes_ = std::move(ix);
   indexed_.store(true, std::memory_order_release);
 }
@@ -47,20 +50,18 @@ std::span<const float> StreamColumns::real(std::string_view name) const {
   const int i = find(name);
   if (i < 0 || !columns_[static_cast<std::size_t>(i)].real)
     throw std::out_of_range("no real column '" + std::string(name) + "'");
-  return {reals_[columns_[static_cast<std::size_t>(i)].slot].data(), ready()};
+  return {reals_[columns_[static_cast<std::size_t>(i)].slot].get(), ready()};
 }
 
 std::span<const std::int16_t> StreamColumns::integer(std::string_view name) const {
   const int i = find(name);
   if (i < 0 || columns_[static_cast<std::size_t>(i)].real)
     throw std::out_of_range("no integer column '" + std::string(name) + "'");
-  return {ints_[columns_[static_cast<std::size_t>(i)].slot].data(), ready()};
+  return {ints_[columns_[static_cast<std::size_t>(i)].slot].get(), ready()};
 }
 
 std::size_t StreamColumns::bytes_allocated() const {
-  std::size_t b = t_s_.capacity() * sizeof(double);
-  for (const auto& r : reals_) b += r.capacity() * sizeof(float);
-  for (const auto& i : ints_) b += i.capacity() * sizeof(std::int16_t);
+  std::size_t b = capacity_ * (sizeof(double) + reals_.size() * sizeof(float) + ints_.size() * sizeof(std::int16_t));
   if (indexed_.load(std::memory_order_acquire))
     for (const auto& x : indexes_) b += x.bytes();
   return b;

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -26,13 +27,13 @@ class StreamColumns {
 
   // Columns in descriptor order; `capacity` rows are allocated up front.
   void allocate(std::vector<Column> columns, std::size_t capacity);
-  std::size_t capacity() const { return t_s_.size(); }
+  std::size_t capacity() const { return capacity_; }
   std::size_t ready() const { return ready_.load(std::memory_order_acquire); }
   const std::vector<Column>& columns() const { return columns_; }
   int find(std::string_view name) const;  // column index or -1
 
   // Views of the published rows. Unknown names throw std::out_of_range naming the column.
-  std::span<const double> time() const { return {t_s_.data(), ready()}; }
+  std::span<const double> time() const { return {t_s_.get(), ready()}; }
   std::span<const float> real(std::string_view name) const;
   std::span<const std::int16_t> integer(std::string_view name) const;
   bool is_real(std::string_view name) const;
@@ -40,9 +41,9 @@ class StreamColumns {
   const plot::MinMaxIndex* index(std::string_view name) const;
 
   // Loader side: write row `i` (< capacity), then publish(n) once rows [0, n) are written.
-  double* time_data() { return t_s_.data(); }
-  float* real_data(std::size_t slot) { return reals_[slot].data(); }
-  std::int16_t* integer_data(std::size_t slot) { return ints_[slot].data(); }
+  double* time_data() { return t_s_.get(); }
+  float* real_data(std::size_t slot) { return reals_[slot].get(); }
+  std::int16_t* integer_data(std::size_t slot) { return ints_[slot].get(); }
   void publish(std::size_t n) { ready_.store(n, std::memory_order_release); }
   // Loader side, after the last publish: builds every real column's min/max index, then publishes it.
   void build_indexes();
@@ -51,10 +52,13 @@ class StreamColumns {
   std::size_t raw_bytes(std::size_t rows) const;  // the same rows in the store's natural widths (int 1 byte)
 
  private:
+  // Left uninitialized (new T[n], not a vector): allocating 300k rows x 28 columns must not touch
+  // 36 MB of pages on the UI thread; the loader's writes touch them.
   std::vector<Column> columns_;
-  std::vector<double> t_s_;
-  std::vector<std::vector<float>> reals_;
-  std::vector<std::vector<std::int16_t>> ints_;
+  std::size_t capacity_ = 0;
+  std::unique_ptr<double[]> t_s_;
+  std::vector<std::unique_ptr<float[]>> reals_;
+  std::vector<std::unique_ptr<std::int16_t[]>> ints_;
   std::vector<plot::MinMaxIndex> indexes_;  // per real slot
   std::atomic<std::size_t> ready_{0};
   std::atomic<bool> indexed_{false};
