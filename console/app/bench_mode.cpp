@@ -135,12 +135,12 @@ int run_bench(const ConsoleOptions& o) {
   int load_frames = 0;
   double first_rows_ms = -1;
   auto next_frame = Clock::now();
-  while (!s.source->complete()) {  // paced like the window (60 frames/s), so the loader gets its share
+  while (!s.source->complete()) {  // paced like the window (frame_period_s), so the loader gets its share
     r.frame(s);
     r.finish();
     ++load_frames;
     if (first_rows_ms < 0 && s.source->data().telemetry.ready() > 0) first_rows_ms = ms(t_open, Clock::now());
-    next_frame += std::chrono::microseconds(16667);
+    next_frame += std::chrono::microseconds(static_cast<long>(frame_period_s(s) * 1e6));
     while (!s.source->complete() && Clock::now() < next_frame) std::this_thread::sleep_for(std::chrono::microseconds(500));
   }
   r.frame(s);  // the first frame that draws all of it (on_frame fitted the view)

@@ -12,6 +12,12 @@ struct UiServices {
   std::function<void*(const RoiImage&)> texture;
 };
 
+// How often the window draws: 60 frames/s, but 20 while a trial loads, so that on a 2-core machine
+// the loader thread gets the CPU rather than frames that only show rows coming in.
+inline double frame_period_s(const AppState& s) {
+  return s.source && !s.source->complete() ? 1.0 / 20 : 1.0 / 60;
+}
+
 // Call between ImGui::NewFrame() and ImGui::Render().
 void draw_frame(AppState& s, const UiServices& services);
 // Dark style and sizes the console uses (once, after ImGui::CreateContext()).

@@ -1,5 +1,5 @@
-// The window: GLFW + OpenGL 3.3 core + ImGui's GLFW/OpenGL3 backends, throttled to 60 frames/s
-// (swap intervals do nothing under Xvfb). A script runs on the wall clock.
+// The window: GLFW + OpenGL 3.3 core + ImGui's GLFW/OpenGL3 backends, throttled to 60 frames/s (20
+// while a trial loads; swap intervals do nothing under Xvfb). A script runs on the wall clock.
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
@@ -69,7 +69,7 @@ int run_window(AppState& s, const ConsoleOptions& o, std::optional<ScriptRunner>
         shot_pending = false;
       }
       glfwSwapBuffers(win);
-      next += std::chrono::microseconds(16667);
+      next += std::chrono::microseconds(static_cast<long>(frame_period_s(s) * 1e6));
       const auto now = Clock::now();
       if (next > now)
         std::this_thread::sleep_until(next);
