@@ -137,7 +137,7 @@ EventInsert::EventInsert(const sql::Connection& c)
     : st_(c, "INSERT INTO events (trial_id, t_s, kind, detail) VALUES (?, ?, ?, ?)") {}
 
 int EventInsert::insert(std::int64_t trial_id, const TrialEvent& e) {
-  st_.bind(1, trial_id).bind(2, e.t_s).bind(3, e.kind).bind(4, e.detail);
+  st_.bind(1, trial_id).bind(2, e.t_s).bind(3, std::string(to_string(e.kind))).bind(4, e.detail);
   int rc = st_.step_rc();
   sqlite3_reset(st_.get());
   if (rc != SQLITE_DONE && (rc & 0xff) != SQLITE_CONSTRAINT) st_.fail(rc);
@@ -173,7 +173,7 @@ std::vector<TrialEvent> read_events(const sql::Connection& c, std::int64_t trial
   sql::Statement st(c, kEventsSelect);
   st.bind(1, trial_id).bind(2, from_s).bind(3, to_s);
   std::vector<TrialEvent> out;
-  while (st.step()) out.push_back({st.real(0), st.text(1), st.text(2)});
+  while (st.step()) out.push_back(event_from_text(st.real(0), st.text(1), st.text(2)));
   return out;
 }
 

@@ -142,9 +142,7 @@ std::vector<Sample> read_samples(const csv::Table& t, const std::string& origin,
 }  // namespace
 
 const std::vector<std::string>& known_event_kinds() {
-  static const std::vector<std::string> kinds{"transition", "sub_transition", "watchdog",      "arrival",
-                                              "lost_line",  "line_recovered", "contact_begin", "contact_end",
-                                              "fall",       "finished",       "aborted",       "info"};
+  static const std::vector<std::string> kinds(kEventKindNames.names().begin(), kEventKindNames.names().end());
   return kinds;
 }
 
@@ -173,13 +171,14 @@ std::vector<TrialEvent> read_events(const csv::Table& t, const std::string& orig
     if (e.t_s < prev_t)
       fail(origin, rec.line, "t_s", fmt::format("{} is before the previous event's {}", e.t_s, prev_t));
     prev_t = e.t_s;
-    e.kind = rec.fields[index[1]];
+    const std::string& kind = rec.fields[index[1]];
     const auto& kinds = known_event_kinds();
-    if (std::find(kinds.begin(), kinds.end(), e.kind) == kinds.end()) {
+    if (std::find(kinds.begin(), kinds.end(), kind) == kinds.end()) {
       fail(origin, rec.line, "kind",
-           fmt::format("'{}' is not an event kind ({})", e.kind, fmt::join(kinds, ", ")));
+           fmt::format("'{}' is not an event kind ({})", kind, fmt::join(kinds, ", ")));
     }
-    e.detail = rec.fields[index[2]];
+    const double t_s = e.t_s;
+    e = event_from_text(t_s, kind, rec.fields[index[2]]);
     out.push_back(std::move(e));
   }
   return out;

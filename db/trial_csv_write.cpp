@@ -63,7 +63,7 @@ std::string events(const std::vector<TrialEvent>& rows) {
   header(out, {"t_s", "kind", "detail"});
   for (const auto& e : rows) {
     csv::append_field(out, csv::format_double(e.t_s), false);
-    csv::append_field(out, e.kind, false);
+    csv::append_field(out, to_string(e.kind), false);
     csv::append_field(out, e.detail, true);
   }
   return out;

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "agent/loop/trial_options.hpp"
-#include "agent/loop/trial_summary.hpp"
+#include "agent/trial/trial_options.hpp"
+#include "agent/trial/trial_summary.hpp"
 #include "agent/robot/clock.hpp"
 #include "shared/core/error.hpp"
 #include "shared/dds/topics.hpp"
@@ -42,7 +42,7 @@ AgentServer::~AgentServer() {
   }
 }
 
-void AgentServer::publish(const std::string& kind, const std::string& detail, std::uint64_t trial_uid,
+void AgentServer::publish(EventKind kind, const std::string& detail, std::uint64_t trial_uid,
                           const std::string& console_id, std::uint64_t command_seq, double t_s,
                           const std::string& json) {
   msg::TrialEventWire w;
@@ -50,13 +50,13 @@ void AgentServer::publish(const std::string& kind, const std::string& detail, st
   w.console_id = console_id;
   w.command_seq = command_seq;
   w.stamp_ns = dds::wall_clock_ns();
-  w.event = {t_s, kind, detail};
+  w.event = TrialEvent{t_s, kind, detail};
   w.json = json;
   writers_.event.write(msg::to_msg(w));
 }
 
 void AgentServer::reject(const msg::TrialCommandWire& c, const std::string& why) {
-  publish("rejected", fmt::format("{}: {}", c.kind, why), c.kind == "start" ? 0 : trial_uid_, c.console_id,
+  publish(EventKind::rejected, fmt::format("{}: {}", c.kind, why), c.kind == "start" ? 0 : trial_uid_, c.console_id,
           c.command_seq);
 }
 
@@ -112,14 +112,14 @@ void AgentServer::on_command(const msg::TrialCommandWire& c) {
     safety::latch_estop(estop_, c.console_id, now);
     controls_.estop = true;
     backend_.send(SportCommand{});  // at once, whether or not a trial runs
-    publish("estop",
+    publish(EventKind::estop,
             was ? fmt::format("e-stop already latched by console {}", estop_.by)
                 : fmt::format("e-stop latched by console {}: robot holding", c.console_id),
             trial_uid_, c.console_id, c.command_seq);
   } else if (c.kind == "clear") {
     if (!safety::clear_estop(estop_)) return reject(c, "no e-stop is latched");
     controls_.estop = false;
-    publish("cleared", fmt::format("e-stop cleared by console {}", c.console_id), 0, c.console_id,
+    publish(EventKind::cleared, fmt::format("e-stop cleared by console {}", c.console_id), 0, c.console_id,
             c.command_seq);
   } else {
     reject(c, fmt::format("unknown command kind '{}' (start | stop | estop | clear)", c.kind));
@@ -145,13 +145,13 @@ void AgentServer::start_trial(const msg::TrialCommandWire& c) {
   safety::take_lease(lease_, c.console_id, c.command_seq, now);
   trial_uid_ = uid;
   trial_kind_ = req.options.kind;
-  publish("accepted", fmt::format("trial {} accepted", uid), uid, c.console_id, c.command_seq);
+  publish(EventKind::accepted, fmt::format("trial {} accepted", uid), uid, c.console_id, c.command_seq);
 
   robot::TrialSetup setup{req.options.kind, req.options.seed, req.params.line_pipeline};
   try {
     backend_.prepare_trial(setup);
   } catch (const std::exception& e) {
-    publish("aborted", fmt::format("robot backend could not prepare the trial: {}", e.what()), uid,
+    publish(EventKind::aborted, fmt::format("robot backend could not prepare the trial: {}", e.what()), uid,
             c.console_id, c.command_seq);
     safety::release_lease(lease_);
     trial_uid_ = 0;
@@ -179,10 +179,10 @@ void AgentServer::start_trial(const msg::TrialCommandWire& c) {
   cfg.params = req.params;
   cfg.course = req.course;
   cfg.max_duration_s = req.max_duration_s;
-  cfg.camera = loop::kind_uses_camera(req.options.kind);
+  cfg.camera = trial::kind_uses_camera(req.options.kind);
   cfg.safety = o_.safety;
   trial_rate_hz_ = req.params.loop.rate_hz;
-  publish("started",
+  publish(EventKind::started,
           fmt::format("trial {} started: {} seed {} at {} Hz", uid, cfg.kind, cfg.seed, trial_rate_hz_), uid,
           c.console_id, c.command_seq, 0.0, runtime::accepted_config_json(req, uid, backend_.name()));
   trial_ = std::make_unique<runtime::RealtimeTrial>(backend_, std::move(cfg), sink_, controls_);
@@ -191,8 +191,8 @@ void AgentServer::start_trial(const msg::TrialCommandWire& c) {
 }
 
 void AgentServer::finish_trial() {
-  const loop::TrialRecord& r = trial_->record();
-  nlohmann::json j = loop::to_json(loop::summarize(r));
+  const trial::TrialRecord& r = trial_->record();
+  nlohmann::json j = trial::to_json(trial::summarize(r));
   j["trial_uid"] = trial_uid_;
   j["camera_frames"] = r.camera_frames;
   j["iterations"] = r.telemetry.size();
@@ -200,9 +200,9 @@ void AgentServer::finish_trial() {
   if (!why.empty()) j["abort_reason"] = why;
   const double t_end = r.telemetry.empty() ? 0.0 : r.telemetry.back().t_s;
   if (!why.empty())
-    publish("aborted", why, trial_uid_, lease_.holder, lease_.start_seq, t_end, j.dump());
+    publish(EventKind::aborted, why, trial_uid_, lease_.holder, lease_.start_seq, t_end, j.dump());
   else
-    publish("finished",
+    publish(EventKind::finished,
             j["success"].get<bool>() ? "success"
                                      : fmt::format("failure: {}", j["failure_mode"].is_string()
                                                                       ? j["failure_mode"].get<std::string>()

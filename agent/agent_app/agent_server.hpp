@@ -39,7 +39,7 @@ class AgentServer {
   void on_command(const msg::TrialCommandWire& c);
   void start_trial(const msg::TrialCommandWire& c);
   void finish_trial();
-  void publish(const std::string& kind, const std::string& detail, std::uint64_t trial_uid,
+  void publish(EventKind kind, const std::string& detail, std::uint64_t trial_uid,
                const std::string& console_id, std::uint64_t command_seq, double t_s = 0.0,
                const std::string& json = "");
   void reject(const msg::TrialCommandWire& c, const std::string& why);

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "agent/loop/trial_options.hpp"
+#include "agent/trial/trial_options.hpp"
 #include "agent/robot/clock.hpp"
 #include "agent/runtime/realtime_trial.hpp"
 

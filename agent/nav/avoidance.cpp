@@ -9,26 +9,6 @@
 
 namespace s2d::nav {
 
-const char* to_string(ReacquirePhase p) {
-  switch (p) {
-    case ReacquirePhase::PASS:
-      return "PASS";
-    case ReacquirePhase::ARC_BACK:
-      return "ARC_BACK";
-    case ReacquirePhase::RETURN:
-      return "RETURN";
-    case ReacquirePhase::ALIGN:
-      return "ALIGN";
-    case ReacquirePhase::SEARCH_STRAIGHT:
-      return "SEARCH_STRAIGHT";
-    case ReacquirePhase::FOUND:
-      return "FOUND";
-    case ReacquirePhase::FAILED:
-      return "FAILED";
-  }
-  return "?";
-}
-
 AvoidancePlan plan_avoidance(const AvoidanceParams& p, const ReacquireParams& r, double front_m, int side,
                              double start_yaw_rad, double robot_yaw_rad) {
   AvoidancePlan plan;
@@ -70,36 +50,45 @@ AvoidancePlan plan_avoidance(const AvoidanceParams& p, const ReacquireParams& r,
   return plan;
 }
 
-AvoidanceOutput avoidance_step(const AvoidanceParams& p, const ReacquireParams& r, AvoidanceState& s,
-                               const NavInputs& in) {
-  AvoidanceOutput out;
+std::vector<TrialEvent> on_enter(const NavParams& np, AvoidanceState& s, const NavInputs& in) {
+  const AvoidanceParams& p = np.avoidance;
+  const ReacquireParams& r = np.reacquire;
   const double yaw = imu_yaw_rad(in);
   const double front = in.sensors->range_front_m;
-  if (!s.started) {
-    s.started = true;
-    s.start_t_s = in.t_s;
+  s.start_t_s = in.t_s;
+  std::vector<TrialEvent> events;
+  {
     s.plan = plan_avoidance(p, r, s.front_m > 0 ? s.front_m : front, s.side,
                             s.line_yaw_known ? s.line_yaw_rad : yaw, yaw);
     s.plan.start_odom_x_m = in.sensors->odom_position_m[0];
     s.plan.start_odom_y_m = in.sensors->odom_position_m[1];
-    out.events.push_back(
-        {in.t_s, "info",
+    events.push_back(
+        {in.t_s, EventKind::info,
          fmt::format("avoidance plan: front {:.2f} m, arc away R {:.2f} m to {:.1f} deg, straights {:.2f} m, "
                      "around the obstacle R {:.2f} m{}",
                      s.plan.front_m, s.plan.away_radius_m, s.plan.tangent_deg, s.plan.straight_m,
                      s.plan.around_radius_m,
                      s.plan.clearance_guaranteed ? "" : " (clearance not guaranteed)")});
   }
+  return events;
+}
+
+BehaviorOutput step(const NavParams& np, AvoidanceState& s, const NavInputs& in) {
+  const AvoidanceParams& p = np.avoidance;
+  BehaviorOutput out;
+  const double yaw = imu_yaw_rad(in);
+  const double front = in.sensors->range_front_m;
   const int side = s.plan.side;
   const double omega = p.arc_speed_mps / s.plan.away_radius_m;
   s.turned_deg = rad_to_deg(wrap_angle(yaw - s.plan.start_yaw_rad) * side);
   const double lead_deg = rad_to_deg(omega * p.yaw_lead_s);
   const bool clear = front > p.clear_front_m;
   if ((clear && s.turned_deg >= s.plan.tangent_deg - lead_deg) || s.turned_deg >= p.max_turn_deg - lead_deg) {
-    out.done = s.done = true;
+    out.status = Status::succeeded;
+    out.reason = EventReason::front_recovered;
     out.command = {SportCommandKind::move, p.arc_speed_mps, 0.0, 0.0};
     out.events.push_back(
-        {in.t_s, "info",
+        {in.t_s, EventKind::info,
          fmt::format("avoidance arc done: turned {:.1f} deg, front {:.2f} m", s.turned_deg, front)});
     return out;
   }
@@ -124,15 +113,31 @@ double hold(const AvoidanceParams& a, double target, double yaw, double limit) {
 
 }  // namespace
 
-ReacquireOutput reacquire_step(const AvoidanceParams& a, const ReacquireParams& p, ReacquireState& s,
-                               const NavInputs& in, double min_confidence) {
-  ReacquireOutput out;
+std::vector<TrialEvent> on_enter(const NavParams&, ReacquireState& s, const NavInputs& in) {
+  const auto& r = *in.sensors;
+  const double yaw = imu_yaw_rad(in);
+  const int side = s.plan.side;
+  s.start_t_s = in.t_s;
+  s.phase = s.planned ? ReacquirePhase::PASS : ReacquirePhase::SEARCH_STRAIGHT;
+  s.phase_yaw_rad = yaw;
+  s.target_yaw_rad = s.planned ? wrap_angle(s.plan.start_yaw_rad + side * deg_to_rad(s.away_turned_deg)) : yaw;
+  s.phase_odom_x_m = r.odom_position_m[0];
+  s.phase_odom_y_m = r.odom_position_m[1];
+  return {};
+}
+
+BehaviorOutput step(const NavParams& np, ReacquireState& s, const NavInputs& in) {
+  const AvoidanceParams& a = np.avoidance;
+  const ReacquireParams& p = np.reacquire;
+  const double min_confidence = np.line_follow.min_confidence;
+  BehaviorOutput out;
   const auto& r = *in.sensors;
   const double yaw = imu_yaw_rad(in);
   const int side = s.plan.side;
   auto enter = [&](ReacquirePhase next, double target_yaw, const std::string& why) {
-    out.events.push_back(
-        {in.t_s, "sub_transition", fmt::format("{} -> {}: {}", to_string(s.phase), to_string(next), why)});
+    out.events.push_back(sub_transition(in.t_s, EventMachine::reacquire, static_cast<std::uint8_t>(s.phase),
+                                        static_cast<std::uint8_t>(next),
+                                        fmt::format("{} -> {}: {}", to_string(s.phase), to_string(next), why)));
     s.phase = next;
     s.phase_yaw_rad = yaw;
     s.target_yaw_rad = target_yaw;
@@ -144,28 +149,21 @@ ReacquireOutput reacquire_step(const AvoidanceParams& a, const ReacquireParams& 
   const double dx = r.odom_position_m[0] - s.plan.start_odom_x_m,
                dy = r.odom_position_m[1] - s.plan.start_odom_y_m;
   const double lateral = side * (-std::sin(s.plan.start_yaw_rad) * dx + std::cos(s.plan.start_yaw_rad) * dy);
-  if (!s.started) {
-    s.started = true;
-    s.start_t_s = in.t_s;
-    s.phase = s.planned ? ReacquirePhase::PASS : ReacquirePhase::SEARCH_STRAIGHT;
-    s.phase_yaw_rad = yaw;
-    s.target_yaw_rad = s.planned ? wrap_angle(s.plan.start_yaw_rad + side * away) : yaw;
-    s.phase_odom_x_m = r.odom_position_m[0];
-    s.phase_odom_y_m = r.odom_position_m[1];
-  }
   if (in.line) {
     const bool ok =
         in.line->valid && in.line->confidence >= min_confidence && r.range_front_m > p.min_front_m;
     s.confirmed = ok ? s.confirmed + 1 : 0;
   }
   if (s.confirmed >= p.confirm_frames && s.phase == ReacquirePhase::SEARCH_STRAIGHT) {
-    out.found = true;
+    out.status = Status::succeeded;
+    out.reason = EventReason::route_next;
     out.command = {SportCommandKind::move, p.speed_mps, 0.0, 0.0};
     enter(ReacquirePhase::FOUND, s.target_yaw_rad, fmt::format("line confirmed in {} frames", s.confirmed));
     return out;
   }
   if (in.t_s - s.start_t_s > p.timeout_s) {
-    out.failed = true;
+    out.status = Status::failed;
+    out.reason = EventReason::late_reacquisition;
     out.command = {SportCommandKind::stop_move, 0, 0, 0};
     if (s.phase != ReacquirePhase::FAILED)
       enter(ReacquirePhase::FAILED, yaw, "line not found before the timeout");

@@ -1,6 +1,8 @@
 // Open-space avoidance and line re-acquisition (Section 4.2): a constant-radius arc away from the
 // side with less clearance until the front range recovers; then LINE_REACQUIRE brings the robot back
-// onto the line beyond the obstacle and confirms it with the camera. Pure step functions.
+// onto the line beyond the obstacle and confirms it with the camera. Pure, both on the sub-controller
+// contract (behavior.hpp): avoidance succeeds when its arc is done; re-acquisition succeeds when the
+// camera confirms the line and fails at its timeout.
 //
 // The detour is planned once, at a standstill, from the front range d to the obstacle's face and the
 // robot's footprint (length L, width W, plus a clearance), for the largest obstacle it is built for
@@ -23,7 +25,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "agent/nav/behavior.hpp"
 #include "agent/nav/nav_inputs.hpp"
+#include "agent/nav/nav_params.hpp"
 #include "agent/nav/obstacle_params.hpp"
 #include "shared/trace/trace.hpp"
 
@@ -50,32 +54,26 @@ AvoidancePlan plan_avoidance(const AvoidanceParams& p, const ReacquireParams& r,
                              double start_yaw_rad, double robot_yaw_rad);
 
 struct AvoidanceState {
-  bool started = false;
   int side = 0;          // +1 arc to the left, -1 to the right (set by the coordinator)
   double front_m = 0.0;  // front range at the standstill the side was chosen on (set by the coordinator), m
   double line_yaw_rad = 0.0;    // the line's heading in the IMU frame (set by the coordinator) ...
   bool line_yaw_known = false;  // ... if the line follower knew it
-  AvoidancePlan plan;           // made at the first step
+  AvoidancePlan plan;           // made on entry
   double turned_deg = 0.0;      // heading turned away so far, deg
   double start_t_s = 0.0;
-  bool done = false;
 };
 
-struct AvoidanceOutput {
-  SportCommand command;
-  std::vector<TrialEvent> events;
-  bool done = false;
-};
-
-// `side` is chosen by the coordinator from the ranges when the obstacle is detected.
-AvoidanceOutput avoidance_step(const AvoidanceParams& p, const ReacquireParams& r, AvoidanceState& s,
-                               const NavInputs& in);
+// `side`, `front_m` and the line's heading are set by the coordinator when the obstacle is detected;
+// on_enter plans the detour from them (reads p.avoidance and p.reacquire).
+std::vector<TrialEvent> on_enter(const NavParams& p, AvoidanceState& s, const NavInputs& in);
+BehaviorOutput step(const NavParams& p, AvoidanceState& s, const NavInputs& in);
 
 enum class ReacquirePhase : std::uint8_t { PASS, ARC_BACK, SEARCH_STRAIGHT, FOUND, FAILED, RETURN, ALIGN };
-const char* to_string(ReacquirePhase p);
+inline constexpr NameTable<ReacquirePhase, 7> kReacquirePhaseNames{
+    {"PASS", "ARC_BACK", "SEARCH_STRAIGHT", "FOUND", "FAILED", "RETURN", "ALIGN"}};
+inline const char* to_string(ReacquirePhase p) { return kReacquirePhaseNames.name(p); }
 
 struct ReacquireState {
-  bool started = false;
   ReacquirePhase phase = ReacquirePhase::PASS;
   bool planned = false;          // returning along an avoidance plan (else: search straight ahead)
   AvoidancePlan plan;            // the detour being completed
@@ -88,14 +86,9 @@ struct ReacquireState {
   int confirmed = 0;  // consecutive valid frames
 };
 
-struct ReacquireOutput {
-  SportCommand command;
-  std::vector<TrialEvent> events;
-  bool found = false;
-  bool failed = false;
-};
-
-ReacquireOutput reacquire_step(const AvoidanceParams& a, const ReacquireParams& p, ReacquireState& s,
-                               const NavInputs& in, double min_confidence);
+// `planned`, `plan`, `away_turned_deg` and `turn_sign` are set by the coordinator (from the avoidance
+// it follows, if any). Reads p.avoidance, p.reacquire and p.line_follow.min_confidence.
+std::vector<TrialEvent> on_enter(const NavParams& p, ReacquireState& s, const NavInputs& in);
+BehaviorOutput step(const NavParams& p, ReacquireState& s, const NavInputs& in);
 
 }  // namespace s2d::nav

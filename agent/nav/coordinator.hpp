@@ -1,7 +1,8 @@
 // The upper-level coordinator (Section 3.4, Figure 3): seven states, each authorizing exactly one
 // sub-controller; transitions come from sub-controller self-completion or supervisory range checks,
 // each emitted as an event with its reason. The task chain is data: the course's route.
-// Pure: step(params, state, inputs) -> command + events + telemetry.
+// Pure: step(params, state, inputs) -> command + events + telemetry. Every sub-controller is ticked on
+// one contract (behavior.hpp); coordinator.cpp lays the states out as a table.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -25,9 +26,12 @@ struct CoordinatorState {
   int transitions = 0;                         // upper-state transitions so far
   bool finished = false;                       // EXIT reached
   bool failed = false;                         // a sub-controller gave up
-  std::string failure_mode;                    // why, when failed
+  EventReason failure = EventReason::none;     // why, when failed
+  std::string failure_mode;                    // failure_mode_text(failure)
   int corridor_signature_readings = 0;         // consecutive range readings with the corridor signature
   double last_range_stamp_s = -1.0;            // to tell fresh range readings
+  double prev_t_s = -1.0;                      // the previous iteration's time (the behaviours' dt), s
+  bool behavior_entered = false;               // the upper state's behaviour has had its on_enter
   LineFollowState line;                        // LINE_FOLLOW
   AvoidanceState avoidance;                    // AVOIDANCE
   ReacquireState reacquire;                    // LINE_REACQUIRE

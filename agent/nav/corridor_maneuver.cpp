@@ -7,28 +7,6 @@
 
 namespace s2d::nav {
 
-const char* to_string(CorridorPhase p) {
-  switch (p) {
-    case CorridorPhase::APPROACH:
-      return "APPROACH";
-    case CorridorPhase::YAW1:
-      return "YAW1";
-    case CorridorPhase::PUSH:
-      return "PUSH";
-    case CorridorPhase::YAW2:
-      return "YAW2";
-    case CorridorPhase::INPLACE_YAW:
-      return "INPLACE_YAW";
-    case CorridorPhase::EXIT_WALK:
-      return "EXIT_WALK";
-    case CorridorPhase::DONE:
-      return "DONE";
-    case CorridorPhase::FAILED:
-      return "FAILED";
-  }
-  return "?";
-}
-
 bool yaw_closed(double remaining_rad, double rate_rps, double lead_s, double period_s) {
   if (remaining_rad <= 0.0) return true;
   if (rate_rps <= 0.0) return false;
@@ -37,7 +15,6 @@ bool yaw_closed(double remaining_rad, double rate_rps, double lead_s, double per
 
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 constexpr double kHeadingGain = 1.5;         // rad/s of yaw per rad of heading error while walking
 constexpr double kCentringGain = 1.2;        // rad/s of yaw per m of left-right range difference
 constexpr double kWalkYawLimit = 0.6;        // rad/s
@@ -45,10 +22,11 @@ constexpr double kStandYawLimit = 0.04;      // rad/s: below the turn-in-place g
 constexpr double kStrafeGain = 2.0;          // m/s of strafe per m of outer-range error
 constexpr double kLateralTolerance = 0.006;  // m: at the outer-range set-point (range noise ~4 mm)
 
-void enter(CorridorState& s, CorridorPhase next, const NavInputs& in, CorridorOutput& out,
+void enter(CorridorState& s, CorridorPhase next, const NavInputs& in, BehaviorOutput& out,
            const std::string& why) {
-  out.events.push_back(
-      {in.t_s, "sub_transition", fmt::format("{} -> {}: {}", to_string(s.phase), to_string(next), why)});
+  out.events.push_back(sub_transition(in.t_s, EventMachine::corridor, static_cast<std::uint8_t>(s.phase),
+                                      static_cast<std::uint8_t>(next),
+                                      fmt::format("{} -> {}: {}", to_string(s.phase), to_string(next), why)));
   s.phase = next;
   s.phase_start_t_s = in.t_s;
   s.phase_odom_x_m = in.sensors->odom_position_m[0];
@@ -77,7 +55,7 @@ int opening_side(const RobotSensors& r, double threshold_m) {
 
 // A yaw segment closed on integrated IMU yaw against `target_rad` from the entry heading.
 bool yaw_segment(const CorridorParams& p, const CorridorState& s, const NavInputs& in, double target_rad,
-                 double vx, double period_s, CorridorOutput& out) {
+                 double vx, double period_s, BehaviorOutput& out) {
   const double turned = (imu_yaw_rad(in) - s.entry_yaw_rad) * s.turn_sign;
   const double rate = in.sensors->gyro_rps[2] * s.turn_sign;
   if (yaw_closed(target_rad - turned, rate, p.yaw_stop_lead_s, period_s)) {
@@ -90,7 +68,7 @@ bool yaw_segment(const CorridorParams& p, const CorridorState& s, const NavInput
 
 // APPROACH: walk the leg, creep to the stop position, stand there, then start the turn.
 void approach(const CorridorParams& p, double threshold_m, CorridorState& s, const NavInputs& in,
-              CorridorOutput& out) {
+              BehaviorOutput& out) {
   const auto& r = *in.sensors;
   if (s.turn_sign == 0) s.turn_sign = opening_side(r, threshold_m);
   const bool slow = r.range_front_m < p.corner_slow_m;
@@ -114,7 +92,7 @@ void approach(const CorridorParams& p, double threshold_m, CorridorState& s, con
     s.corner_t_s = in.t_s;
     if (s.turn_sign == 0) s.turn_sign = r.range_left_m > r.range_right_m ? 1 : -1;
     out.events.push_back(
-        {in.t_s, "corner_stop",
+        {in.t_s, EventKind::corner_stop,
          fmt::format("front {:.3f} m < {:.3f} m: stop, turn {} (left {:.3f} m, right {:.3f} m)",
                      r.range_front_m, p.corner_trigger_m, s.turn_sign > 0 ? "left" : "right", r.range_left_m,
                      r.range_right_m)});
@@ -137,30 +115,34 @@ void approach(const CorridorParams& p, double threshold_m, CorridorState& s, con
 
 }  // namespace
 
-CorridorOutput corridor_step(const CorridorParams& p, double corridor_threshold_m, CorridorState& s,
-                             const NavInputs& in) {
-  CorridorOutput out;
+std::vector<TrialEvent> on_enter(const NavParams&, CorridorState& s, const NavInputs& in) {
+  s = CorridorState{};
+  s.start_t_s = s.phase_start_t_s = in.t_s;
+  s.heading_sp_rad = s.entry_yaw_rad = imu_yaw_rad(in);
+  s.phase_odom_x_m = in.sensors->odom_position_m[0];
+  s.phase_odom_y_m = in.sensors->odom_position_m[1];
+  return {};
+}
+
+BehaviorOutput step(const NavParams& np, CorridorState& s, const NavInputs& in) {
+  const CorridorParams& p = np.corridor;
+  const double corridor_threshold_m = np.obstacle.corridor_threshold_m;
+  BehaviorOutput out;
   const auto& r = *in.sensors;
-  if (!s.started) {
-    s.started = true;
-    s.start_t_s = s.phase_start_t_s = in.t_s;
-    s.heading_sp_rad = s.entry_yaw_rad = imu_yaw_rad(in);
-    s.phase_odom_x_m = r.odom_position_m[0];
-    s.phase_odom_y_m = r.odom_position_m[1];
-  }
-  const double period = s.last_t_s >= 0.0 ? in.t_s - s.last_t_s : 0.0;
-  s.last_t_s = in.t_s;
+  const double period = in.dt_s;
   if (in.fresh_ranges && s.phase != CorridorPhase::EXIT_WALK)
     s.min_lateral_range_m =
         std::min({s.min_lateral_range_m, double(r.range_left_m), double(r.range_right_m)});
   if (in.t_s - s.start_t_s > p.timeout_s && s.phase != CorridorPhase::DONE) {
     out.command = {SportCommandKind::stop_move, 0, 0, 0};
     if (s.phase != CorridorPhase::FAILED) enter(s, CorridorPhase::FAILED, in, out, "corridor timeout");
+    out.status = Status::failed;
+    out.reason = EventReason::corridor_timeout;
     return out;
   }
   const double pushed =
       std::hypot(r.odom_position_m[0] - s.phase_odom_x_m, r.odom_position_m[1] - s.phase_odom_y_m);
-  const double first = p.first_yaw_deg * kDeg;
+  const double first = deg_to_rad(p.first_yaw_deg);
   switch (s.phase) {
     case CorridorPhase::APPROACH:
       approach(p, corridor_threshold_m, s, in, out);
@@ -169,7 +151,7 @@ CorridorOutput corridor_step(const CorridorParams& p, double corridor_threshold_
       if (yaw_segment(p, s, in, first, p.yaw_forward_mps, period, out))
         enter(s, CorridorPhase::PUSH, in, out,
               fmt::format("yawed {:.1f} deg of {:.0f}",
-                          (imu_yaw_rad(in) - s.entry_yaw_rad) * s.turn_sign / kDeg, p.first_yaw_deg));
+                          rad_to_deg((imu_yaw_rad(in) - s.entry_yaw_rad) * s.turn_sign), p.first_yaw_deg));
       break;
     case CorridorPhase::PUSH:
       // Along the heading the first yaw aimed at: the residual turn after its closure is taken out.
@@ -178,22 +160,22 @@ CorridorOutput corridor_step(const CorridorParams& p, double corridor_threshold_
       if (pushed >= p.push_m) enter(s, CorridorPhase::YAW2, in, out, fmt::format("pushed {:.3f} m", pushed));
       break;
     case CorridorPhase::YAW2:
-      if (yaw_segment(p, s, in, first + p.second_yaw_deg * kDeg, p.yaw_forward_mps, period, out)) {
+      if (yaw_segment(p, s, in, first + deg_to_rad(p.second_yaw_deg), p.yaw_forward_mps, period, out)) {
         s.turned = true;
-        s.heading_sp_rad = s.entry_yaw_rad + s.turn_sign * (p.first_yaw_deg + p.second_yaw_deg) * kDeg;
+        s.heading_sp_rad = s.entry_yaw_rad + s.turn_sign * deg_to_rad(p.first_yaw_deg + p.second_yaw_deg);
         enter(s, CorridorPhase::EXIT_WALK, in, out,
               fmt::format("yawed {:.1f} deg of {:.0f}",
-                          (imu_yaw_rad(in) - s.entry_yaw_rad) * s.turn_sign / kDeg,
+                          rad_to_deg((imu_yaw_rad(in) - s.entry_yaw_rad) * s.turn_sign),
                           p.first_yaw_deg + p.second_yaw_deg));
       }
       break;
     case CorridorPhase::INPLACE_YAW:
-      if (yaw_segment(p, s, in, p.inplace_yaw_deg * kDeg, 0.0, period, out)) {
+      if (yaw_segment(p, s, in, deg_to_rad(p.inplace_yaw_deg), 0.0, period, out)) {
         s.turned = true;
-        s.heading_sp_rad = s.entry_yaw_rad + s.turn_sign * p.inplace_yaw_deg * kDeg;
+        s.heading_sp_rad = s.entry_yaw_rad + s.turn_sign * deg_to_rad(p.inplace_yaw_deg);
         enter(s, CorridorPhase::EXIT_WALK, in, out,
               fmt::format("yawed {:.1f} deg of {:.0f} in place",
-                          (imu_yaw_rad(in) - s.entry_yaw_rad) * s.turn_sign / kDeg, p.inplace_yaw_deg));
+                          rad_to_deg((imu_yaw_rad(in) - s.entry_yaw_rad) * s.turn_sign), p.inplace_yaw_deg));
       }
       break;
     case CorridorPhase::EXIT_WALK: {
@@ -209,10 +191,13 @@ CorridorOutput corridor_step(const CorridorParams& p, double corridor_threshold_
           s.min_lateral_range_m =
               std::min({s.min_lateral_range_m, double(r.range_left_m), double(r.range_right_m)});
       }
-      if (s.clear_readings >= p.exit_clear_readings)
+      if (s.clear_readings >= p.exit_clear_readings) {
         enter(s, CorridorPhase::DONE, in, out,
               fmt::format("corridor signature gone (left {:.2f} m, right {:.2f} m)", r.range_left_m,
                           r.range_right_m));
+        out.status = Status::succeeded;
+        out.reason = EventReason::corridor_complete;
+      }
       break;
     }
     case CorridorPhase::DONE:

@@ -3,12 +3,15 @@
 // outer-wall range at its set-point once the opening shows on one side) and turn towards the
 // opening — 45 deg yaw -> ~10 cm push -> 45 deg yaw, the yaws closed on integrated IMU yaw with
 // vx = 0.02 m/s — or, as the paper's baseline, one in-place 90 deg yaw from the same stop; then walk
-// on until the corridor signature disappears. Pure step function.
+// on until the corridor signature disappears. Pure, on the sub-controller contract (behavior.hpp):
+// succeeded at DONE, failed at FAILED (the maneuver's timeout).
 #pragma once
 #include <cstdint>
 #include <vector>
 
+#include "agent/nav/behavior.hpp"
 #include "agent/nav/nav_inputs.hpp"
+#include "agent/nav/nav_params.hpp"
 #include "agent/nav/obstacle_params.hpp"
 #include "shared/trace/sub_states.hpp"
 #include "shared/trace/trace.hpp"
@@ -16,14 +19,12 @@
 namespace s2d::nav {
 
 using s2d::CorridorPhase;
-const char* to_string(CorridorPhase p);
+using s2d::to_string;
 
 struct CorridorState {
   CorridorPhase phase = CorridorPhase::APPROACH;  // current segment
-  bool started = false;
   double start_t_s = 0.0;        // maneuver entry time, s
   double phase_start_t_s = 0.0;  // current segment's entry time, s
-  double last_t_s = -1.0;        // previous iteration's time (the loop period), s
   double heading_sp_rad = 0.0;   // heading held while walking (IMU yaw frame), rad
   double entry_yaw_rad = 0.0;    // IMU yaw at the maneuver entry: the yaws are closed against it, rad
   double phase_odom_x_m = 0.0, phase_odom_y_m = 0.0;  // odometry at the segment start, m
@@ -36,13 +37,9 @@ struct CorridorState {
   double min_lateral_range_m = 1e9;  // smallest left/right range seen in the corridor, m
 };
 
-struct CorridorOutput {
-  SportCommand command;
-  std::vector<TrialEvent> events;
-};
-
-CorridorOutput corridor_step(const CorridorParams& p, double corridor_threshold_m, CorridorState& s,
-                             const NavInputs& in);
+// Reads p.corridor and p.obstacle.corridor_threshold_m. on_enter holds the heading it is entered on.
+std::vector<TrialEvent> on_enter(const NavParams& p, CorridorState& s, const NavInputs& in);
+BehaviorOutput step(const NavParams& p, CorridorState& s, const NavInputs& in);
 
 // Yaw closure that anticipates the rate response: with `remaining_rad` still to turn (in the turn's
 // sense), the measured rate `rate_rps` (same sense) and `period_s` to the next decision, end the yaw

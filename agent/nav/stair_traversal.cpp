@@ -6,44 +6,9 @@
 #include <cmath>
 
 #include "agent/nav/stair_arrival.hpp"
+#include "shared/math/vec2.hpp"
 
 namespace s2d::nav {
-
-const char* to_string(StairPhase p) {
-  switch (p) {
-    case StairPhase::UP:
-      return "UP";
-    case StairPhase::SUMMIT_STOP:
-      return "SUMMIT_STOP";
-    case StairPhase::SUMMIT_BACK:
-      return "SUMMIT_BACK";
-    case StairPhase::SUMMIT_STOP2:
-      return "SUMMIT_STOP2";
-    case StairPhase::SUMMIT_SHIFT:
-      return "SUMMIT_SHIFT";
-    case StairPhase::SUMMIT_TURN:
-      return "SUMMIT_TURN";
-    case StairPhase::DOWN:
-      return "DOWN";
-    case StairPhase::EXIT:
-      return "EXIT";
-  }
-  return "?";
-}
-
-const char* to_string(ArrivalReason r) {
-  switch (r) {
-    case ArrivalReason::none:
-      return "none";
-    case ArrivalReason::relative:
-      return "relative";
-    case ArrivalReason::absolute:
-      return "absolute";
-    case ArrivalReason::watchdog:
-      return "watchdog";
-  }
-  return "?";
-}
 
 namespace {
 
@@ -54,10 +19,11 @@ SportCommand stop() {
   return {SportCommandKind::stop_move, 0.0, 0.0, 0.0};
 }
 
-void enter(StairState& s, StairPhase next, const StairInputs& in, double t, StairOutput& out,
+void enter(StairState& s, StairPhase next, const StairInputs& in, double t, BehaviorOutput& out,
            const std::string& why) {
-  out.events.push_back(
-      {t, "sub_transition", fmt::format("{} -> {}: {}", to_string(s.phase), to_string(next), why)});
+  out.events.push_back(sub_transition(t, EventMachine::stair, static_cast<std::uint8_t>(s.phase),
+                                      static_cast<std::uint8_t>(next),
+                                      fmt::format("{} -> {}: {}", to_string(s.phase), to_string(next), why)));
   s.phase = next;
   s.phase_start_t_s = t;
   s.phase_odom_x_m = in.odom_x_m;
@@ -72,7 +38,7 @@ double travelled(const StairState& s, const StairInputs& in) {
 
 // Stuck guard: planar displacement during the last stuck_window_s of climbing time.
 void stuck_update(const StairParams& p, StairState& s, const StairInputs& in, double dt, double t,
-                  StairOutput& out) {
+                  BehaviorOutput& out) {
   s.climbing_time_s += dt;
   s.climb_track.push_back({s.climbing_time_s, in.odom_x_m, in.odom_y_m});
   while (s.climb_track.size() > 2 && s.climb_track[1][0] <= s.climbing_time_s - p.stuck_window_s)
@@ -83,7 +49,7 @@ void stuck_update(const StairParams& p, StairState& s, const StairInputs& in, do
   const bool stuck = moved < p.stuck_displacement_m;
   if (stuck && !s.stuck) {
     ++s.stuck_events;
-    out.events.push_back({t, "info",
+    out.events.push_back({t, EventKind::info,
                           fmt::format("stair stuck guard: {:.3f} m in {:.1f} s of climbing, climb velocity "
                                       "raised to {:.2f} m/s",
                                       moved, p.stuck_window_s, p.stuck_speed_mps)});
@@ -100,7 +66,7 @@ bool reached(double elapsed_s, double duration_s, double period_s) {
 }
 
 void up_step(const StairParams& p, StairState& s, const StairInputs& in, double t, double dt,
-             StairOutput& out) {
+             BehaviorOutput& out) {
   bool settled = true;
   double v = s.stuck ? p.stuck_speed_mps : p.climb_speed_mps;
   if (p.cadence == Cadence::settle) {
@@ -127,14 +93,14 @@ void up_step(const StairParams& p, StairState& s, const StairInputs& in, double 
   if (fired == ArrivalReason::none && t - s.up_start_t_s >= p.watchdog_s) {
     fired = ArrivalReason::watchdog;
     out.events.push_back(
-        {t, "watchdog", fmt::format("no arrival after {:.1f} s: forcing SUMMIT_STOP", p.watchdog_s)});
+        {t, EventKind::watchdog, fmt::format("no arrival after {:.1f} s: forcing SUMMIT_STOP", p.watchdog_s)});
   }
   if (fired != ArrivalReason::none) {
     s.arrival = fired;
     s.arrival_t_s = t;
     s.peak_events_at_arrival = s.peak_events;
     out.events.push_back(
-        {t, "arrival",
+        {t, EventKind::arrival,
          fmt::format("rule {}: min pitch {:.2f} deg, pitch {:.2f} deg, margin {:.2f} deg, "
                      "peak events {}",
                      to_string(fired), s.min_pitch_deg, s.filtered_pitch_deg, s.margin_deg, s.peak_events)});
@@ -145,19 +111,27 @@ void up_step(const StairParams& p, StairState& s, const StairInputs& in, double 
 
 }  // namespace
 
-StairOutput stair_step(const StairParams& p, StairState& s, const StairInputs& in, double t) {
-  StairOutput out;
-  if (!s.started) {
-    s.started = true;
-    s.phase = StairPhase::UP;
-    s.phase_start_t_s = s.up_start_t_s = s.cadence_start_t_s = s.last_t_s = t;
-    s.in_burst = true;
-    s.phase_odom_x_m = in.odom_x_m;
-    s.phase_odom_y_m = in.odom_y_m;
-    s.phase_yaw_rad = in.yaw_rad;
-  }
-  const double dt = std::max(0.0, t - s.last_t_s);
-  s.last_t_s = t;
+StairInputs stair_inputs(const NavInputs& in) {
+  const RobotSensors& r = *in.sensors;
+  return {in.t_s, in.dt_s, imu_pitch_deg(in), imu_yaw_rad(in), r.foot_force, r.odom_position_m[0],
+          r.odom_position_m[1]};
+}
+
+std::vector<TrialEvent> on_enter(const StairParams&, StairState& s, const StairInputs& in) {
+  s = StairState{};
+  s.phase = StairPhase::UP;
+  s.phase_start_t_s = s.up_start_t_s = s.cadence_start_t_s = in.t_s;
+  s.in_burst = true;
+  s.phase_odom_x_m = in.odom_x_m;
+  s.phase_odom_y_m = in.odom_y_m;
+  s.phase_yaw_rad = in.yaw_rad;
+  return {};
+}
+
+BehaviorOutput step(const StairParams& p, StairState& s, const StairInputs& in) {
+  BehaviorOutput out;
+  const double t = in.t_s;
+  const double dt = std::max(0.0, in.dt_s);
   const double in_phase = t - s.phase_start_t_s;
   switch (s.phase) {
     case StairPhase::UP:
@@ -212,11 +186,11 @@ StairOutput stair_step(const StairParams& p, StairState& s, const StairInputs& i
       break;
     case StairPhase::SUMMIT_TURN: {
       const double turned = in.yaw_rad - s.phase_yaw_rad;
-      const double goal = p.summit_turn_deg * 3.14159265358979323846 / 180.0;
+      const double goal = deg_to_rad(p.summit_turn_deg);
       if (std::abs(turned) >= std::abs(goal) - 0.02) {
         out.command = stop();
         enter(s, StairPhase::DOWN, in, t, out,
-              fmt::format("turned {:.1f} deg", turned * 180.0 / 3.14159265358979323846));
+              fmt::format("turned {:.1f} deg", rad_to_deg(turned)));
         s.down_max_pitch_deg = 0.0;
         s.down_level_since_t_s = -1.0;
       } else {
@@ -245,7 +219,8 @@ StairOutput stair_step(const StairParams& p, StairState& s, const StairInputs& i
     }
     case StairPhase::EXIT:
       out.command = stop();
-      out.done = true;
+      out.status = Status::succeeded;
+      out.reason = EventReason::route_next;
       break;
   }
   return out;

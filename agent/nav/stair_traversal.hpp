@@ -1,12 +1,15 @@
 // The stair traversal state machine (Section 4.4, Figure 6):
 // UP -> SUMMIT_STOP -> [SUMMIT_BACK -> SUMMIT_STOP2] -> SUMMIT_SHIFT -> SUMMIT_TURN -> DOWN -> EXIT.
-// Pure: step(params, state, inputs, t) -> command + events. No clocks, threads or I/O.
+// Pure, on the sub-controller contract (behavior.hpp): on_enter, then step(params, state, inputs) ->
+// command + status (succeeded once at EXIT) + events. No clocks, threads or I/O.
 #pragma once
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "agent/nav/behavior.hpp"
+#include "agent/nav/nav_inputs.hpp"
 #include "agent/nav/stair_params.hpp"
 #include "shared/robot/robot_io.hpp"
 #include "shared/trace/sub_states.hpp"
@@ -15,14 +18,17 @@
 namespace s2d::nav {
 
 using s2d::StairPhase;
-const char* to_string(StairPhase p);
+using s2d::to_string;
 
 // Which rule ended UP.
 enum class ArrivalReason : std::uint8_t { none, relative, absolute, watchdog };
-const char* to_string(ArrivalReason r);
+inline constexpr NameTable<ArrivalReason, 4> kArrivalReasonNames{{"none", "relative", "absolute", "watchdog"}};
+inline const char* to_string(ArrivalReason r) { return kArrivalReasonNames.name(r); }
 
 // What the stair machine reads each iteration (all from the robot's own streams).
 struct StairInputs {
+  double t_s;                       // loop time
+  double dt_s;                      // since the machine's previous step (0 on entry)
   double pitch_deg;                 // IMU pitch, + nose down
   double yaw_rad;                   // IMU yaw, unwrapped
   std::array<float, 4> foot_force;  // raw units
@@ -33,7 +39,6 @@ struct StairState {
   StairPhase phase = StairPhase::UP;   // current phase
   double phase_start_t_s = 0.0;        // when the phase began
   double up_start_t_s = 0.0;           // when UP began (minimum climb and watchdog clock)
-  bool started = false;                // first step seen
   // climb cadence
   bool in_burst = true;                // UP: climbing (true) or stopped (false)
   double cadence_start_t_s = 0.0;      // start of the current burst or stop
@@ -53,7 +58,6 @@ struct StairState {
   // stuck guard: odometry samples during climbing time
   std::vector<std::array<double, 3>> climb_track;  // (climbing time s, x, y)
   double climbing_time_s = 0.0;        // time spent in bursts
-  double last_t_s = 0.0;
   bool stuck = false;                  // climb velocity raised
   int stuck_events = 0;
   // after arrival
@@ -66,12 +70,12 @@ struct StairState {
   double down_level_since_t_s = -1.0;  // level again since
 };
 
-struct StairOutput {
-  SportCommand command;
-  std::vector<TrialEvent> events;
-  bool done = false;  // reached EXIT
-};
+// The stair machine's reading of the robot's streams.
+StairInputs stair_inputs(const NavInputs& in);
 
-StairOutput stair_step(const StairParams& p, StairState& s, const StairInputs& in, double t_s);
+// Starts UP from here and now.
+std::vector<TrialEvent> on_enter(const StairParams& p, StairState& s, const StairInputs& in);
+// succeeded on the step after DOWN reached EXIT; never fails (the watchdog forces the summit).
+BehaviorOutput step(const StairParams& p, StairState& s, const StairInputs& in);
 
 }  // namespace s2d::nav

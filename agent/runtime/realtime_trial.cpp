@@ -5,25 +5,13 @@
 #include <algorithm>
 #include <opencv2/imgcodecs.hpp>
 
-#include "agent/loop/coordinator_results.hpp"
-#include "agent/nav/coordinator.hpp"
+#include "agent/trial/coordinator_results.hpp"
+#include "agent/trial/trial_run.hpp"
 #include "agent/robot/clock.hpp"
+#include "agent/robot/pacer.hpp"
 #include "agent/safety/supervisor.hpp"
 
 namespace s2d::runtime {
-namespace {
-
-// The failure_mode tag of a supervisor abort (the full reason travels in the event's detail).
-std::string abort_tag(const std::string& reason) {
-  if (reason.rfind("e-stop", 0) == 0) return "estop";
-  if (reason.rfind("stopped by", 0) == 0) return "stopped";
-  if (reason.rfind("heartbeat lost", 0) == 0) return "heartbeat_lost";
-  if (reason.rfind("stale sensor", 0) == 0) return "stale_sensor";
-  return "aborted";
-}
-
-
-}  // namespace
 
 RealtimeTrial::RealtimeTrial(robot::RobotBackend& backend, RealtimeTrialConfig config, RuntimeSink& sink,
                              ControlInputs& controls)
@@ -108,29 +96,41 @@ void RealtimeTrial::camera_loop() {
   }
 }
 
+namespace {
+
+// The trial's outputs to the runtime sink, as wire messages.
+class WireTrialSink final : public trial::TrialSink {
+ public:
+  WireTrialSink(RuntimeSink& sink, std::uint64_t trial_uid) : sink_(sink), uid_(trial_uid) {}
+  void event(const TrialEvent& e) override { sink_.event(e); }
+  void telemetry(const TelemetrySample& ts) override { sink_.telemetry({uid_, seq_++, 0, ts}); }
+  void truth(const TruthSample& t) override { sink_.truth({0, t}); }
+
+ private:
+  RuntimeSink& sink_;
+  std::uint64_t uid_;
+  std::uint32_t seq_ = 0;
+};
+
+}  // namespace
+
 void RealtimeTrial::control_loop() {
   using namespace std::chrono;
-  nav::NavParams p = cfg_.params;
-  if (cfg_.course.platform) p.stair.summit_turn_deg = nav::summit_turn_deg(*cfg_.course.platform);
-  nav::CoordinatorState cs;
+  WireTrialSink sink(sink_, cfg_.trial_uid);
+  trial::TrialRun run(cfg_.kind, cfg_.seed, cfg_.params, cfg_.course, {cfg_.max_duration_s, cfg_.post_roll_s},
+                     &sink);
+  const nav::NavParams& p = run.params();
   safety::SupervisorState sup;
-  const auto period = duration_cast<robot::SteadyClock::duration>(duration<double>(1.0 / p.loop.rate_hz));
   const double t0 = trial_t0_s_;
-  record_.telemetry.reserve(static_cast<std::size_t>(std::min(cfg_.max_duration_s, 600.0) * p.loop.rate_hz) +
-                            16);
 
   LineMeasurement line;
   std::uint64_t line_seen = 0;
-  double prev_s = -1.0, exit_t = -1.0, max_recovery = 0.0;
-  std::uint32_t seq = 0;
+  double prev_s = -1.0;
   std::uint64_t notes = 0;
-  auto next = robot::SteadyClock::now();
-  std::string failure;
-
-  auto emit = [&](TrialEvent e) {
-    sink_.event(e);
-    record_.events.push_back(std::move(e));
-  };
+  // The clock: steady time, each iteration held to the imposed period; an overrun restarts the
+  // schedule from now (resync after one period) rather than bunching the next iterations.
+  const auto period = duration_cast<robot::SteadyClock::duration>(duration<double>(1.0 / p.loop.rate_hz));
+  robot::Pacer pacer(period, period, robot::SteadyClock::now());
 
   while (true) {
     const auto now_tp = robot::SteadyClock::now();
@@ -151,13 +151,11 @@ void RealtimeTrial::control_loop() {
     }
     for (auto& e : backend_.take_events()) {
       e.t_s = t;  // the simulator's clock is not the trial's
-      emit(std::move(e));
+      run.event(std::move(e));
     }
 
     const nav::NavInputs in{t, &snap.sensors, line_fresh ? &line : nullptr, false};
-    const nav::CoordinatorOutput out = nav::coordinator_step(p, cfg_.course.route, cs, in);
-    for (const auto& e : out.events) emit(e);
-    max_recovery = std::max(max_recovery, cs.line.max_recovery_latency_s);
+    const nav::CoordinatorOutput out = run.decide(in);
 
     safety::SupervisorInputs si;
     si.now_s = now_s;
@@ -170,22 +168,12 @@ void RealtimeTrial::control_loop() {
     const safety::SupervisorOutput so = safety::supervise(cfg_.safety, sup, si);
     if (so.send) backend_.send(*so.send);
     if (so.note && (notes++ < 5 || notes % 100 == 0))
-      emit({t, "info", fmt::format("command checked: {} ({} so far)", *so.note, notes)});
+      run.event({t, EventKind::info, fmt::format("command checked: {} ({} so far)", *so.note, notes)});
 
-    const TelemetrySample ts = loop::telemetry_sample(t, cs, out, snap.sensors, sup.in_force, period_s);
-    record_.telemetry.push_back(ts);
-    sink_.telemetry({cfg_.trial_uid, seq++, 0, ts});
-    if (auto truth = backend_.truth()) {
-      truth->t_s = t;
-      record_.truth.push_back(*truth);
-      sink_.truth({0, *truth});
-      if (truth->fall && exit_t < 0) {
-        exit_t = t;
-        failure = "fall";
-        emit({t, "info", "the robot fell: trial ended"});
-      }
-    }
-    upper_state_ = static_cast<std::uint8_t>(cs.upper);
+    std::optional<TruthSample> truth = backend_.truth();
+    if (truth) truth->t_s = t;
+    run.sample(trial::telemetry_sample(t, run.coordinator(), out, snap.sensors, sup.in_force, period_s), truth);
+    upper_state_ = static_cast<std::uint8_t>(run.coordinator().upper);
     {
       std::lock_guard lk(window_m_);
       if (window_start_s_ < 0) window_start_s_ = now_s;
@@ -195,49 +183,18 @@ void RealtimeTrial::control_loop() {
 
     if (so.abort) {
       abort_reason_ = *so.abort;
-      failure = abort_tag(*so.abort);
-      if (exit_t < 0) exit_t = t;
+      run.abort(t, so.abort_cause);
       break;
     }
-    if (cs.upper == UpperState::EXIT && exit_t < 0) exit_t = t;
-    if (exit_t >= 0 && t - exit_t >= cfg_.post_roll_s) break;
-    if (t >= cfg_.max_duration_s && exit_t < 0) {
-      emit({t, "info", "maximum trial duration reached"});
-      exit_t = t;
-      failure = "timeout";
-      break;
-    }
-    next += period;
-    // An overrun never makes later iterations bunch up: the schedule restarts from now.
-    const auto after = robot::SteadyClock::now();
-    if (next < after - period) next = after;
-    std::this_thread::sleep_until(next);
+    if (run.over(t)) break;
+    pacer.wait();
   }
   backend_.send(SportCommand{});  // the trial is over: the robot holds
   // No camera frame after the trial's end: the summary's camera_frames then counts every ROI sent.
   // (join() finds the camera thread already joined: it joins this loop thread first.)
   camera_running_ = false;
   if (camera_thread_.joinable()) camera_thread_.join();
-
-  loop::TrialRecord& r = record_;
-  std::stable_sort(r.events.begin(), r.events.end(),
-                   [](const TrialEvent& a, const TrialEvent& b) { return a.t_s < b.t_s; });
-  const bool fell = failure == "fall";
-  r.finished = cs.finished && !fell && abort_reason_.empty();
-  r.failed = cs.failed || !failure.empty();
-  r.failure_mode = !failure.empty() ? failure : (cs.failed ? cs.failure_mode : "");
-  r.duration_s = exit_t >= 0 ? exit_t : (r.telemetry.empty() ? 0.0 : r.telemetry.back().t_s);
-  loop::record_coordinator_results(cs, p, r);
-  if (!r.truth.empty()) {
-    // The true position at EXIT (the record runs on for the post-roll), as the lockstep driver does.
-    std::size_t i = r.truth.size() - 1;
-    while (i > 0 && r.truth[i].t_s > r.duration_s + 1e-9) --i;
-    loop::judge_line_end(cfg_.course, {r.truth[i].x_m, r.truth[i].y_m}, r);
-  }
-  r.lost_line_events = static_cast<int>(std::count_if(
-      r.events.begin(), r.events.end(), [](const TrialEvent& e) { return e.kind == "lost_line"; }));
-  r.max_recovery_s = max_recovery;
-  r.camera_frames = static_cast<std::int64_t>(frames_done_.load());
+  record_ = run.finish(static_cast<std::int64_t>(frames_done_.load()));
   done_ = true;
 }
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <thread>
 
-#include "agent/loop/trial_record.hpp"
+#include "agent/trial/trial_record.hpp"
 #include "agent/nav/line/line_detect.hpp"
 #include "agent/nav/nav_params.hpp"
 #include "agent/robot/robot_backend.hpp"
@@ -64,7 +64,7 @@ class RealtimeTrial {
   void join();
   // After done(): what the trial produced (telemetry, truth, events, outcome), and why it was
   // aborted if the supervisor ended it (empty otherwise).
-  const loop::TrialRecord& record() const { return record_; }
+  const trial::TrialRecord& record() const { return record_; }
   const std::string& abort_reason() const { return abort_reason_; }
   std::uint64_t camera_frames_processed() const { return frames_done_; }
   LoopWindow take_window();
@@ -81,7 +81,7 @@ class RealtimeTrial {
   std::thread loop_thread_, camera_thread_;
   std::atomic<bool> done_{false};
   std::atomic<bool> camera_running_{false};
-  loop::TrialRecord record_;
+  trial::TrialRecord record_;
   std::string abort_reason_;
 
   // camera pipeline -> loop: the latest measurement

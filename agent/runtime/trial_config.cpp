@@ -17,8 +17,8 @@ TrialRequest parse_trial_request(const std::string& text, const AgentTrialDefaul
   o.only_keys(
       {"kind", "seed", "cadence", "rate_hz", "speed_mps", "margin_deg", "maneuver", "set", "max_duration_s"});
   TrialRequest r;
-  loop::TrialOptions& t = r.options;
-  t.kind = o.one_of("kind", loop::trial_kinds());
+  trial::TrialOptions& t = r.options;
+  t.kind = o.one_of("kind", trial::trial_kinds());
   const auto& seed = o.raw("seed");
   if (!seed.is_number_integer() ||
       (seed.is_number_integer() && !seed.is_number_unsigned() && seed.get<std::int64_t>() < 0))
@@ -34,17 +34,17 @@ TrialRequest parse_trial_request(const std::string& text, const AgentTrialDefaul
   if (o.has("maneuver")) t.maneuver = o.one_of("maneuver", {"split", "inplace"});
   if (o.has("set")) t.settings = o.strings("set");
   r.max_duration_s =
-      o.has("max_duration_s") ? o.number("max_duration_s", 0.1, 600.0) : loop::default_max_duration_s(t.kind);
+      o.has("max_duration_s") ? o.number("max_duration_s", 0.1, 600.0) : trial::default_max_duration_s(t.kind);
   t.param_files = d.param_files;
   t.course_file = d.course_file.empty() ? default_course_file() : d.course_file;
   t.robot_file = d.robot_file.empty() ? sim::default_robot_file() : d.robot_file;
-  r.params = loop::resolve_params(t);
+  r.params = trial::resolve_params(t);
   r.course = load_course(t.course_file, t.kind);
   return r;
 }
 
 std::string accepted_config_json(const TrialRequest& r, std::uint64_t trial_uid, const std::string& backend) {
-  nlohmann::json j = nlohmann::json::parse(loop::options_json(r.options));
+  nlohmann::json j = nlohmann::json::parse(trial::options_json(r.options));
   j["trial_uid"] = trial_uid;
   j["backend"] = backend;
   j["loop_rate_hz"] = r.params.loop.rate_hz;

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "agent/loop/trial_options.hpp"
+#include "agent/trial/trial_options.hpp"
 #include "agent/nav/nav_params.hpp"
 #include "shared/course/course.hpp"
 
@@ -21,7 +21,7 @@ struct AgentTrialDefaults {
 };
 
 struct TrialRequest {
-  loop::TrialOptions options;
+  trial::TrialOptions options;
   double max_duration_s = 0.0;  // the trial is ended ("timeout") after this
   nav::NavParams params;        // resolved and validated
   Course course;                // the trial kind's course (its route is the task chain)

@@ -12,6 +12,7 @@
 
 #include "agent/safety/safety_params.hpp"
 #include "shared/robot/robot_io.hpp"
+#include "shared/trace/events.hpp"
 
 namespace s2d::safety {
 
@@ -40,6 +41,7 @@ struct SupervisorInputs {
 struct SupervisorOutput {
   std::optional<SportCommand> send;  // goes to the robot now
   std::optional<std::string> abort;  // set on the iteration the trial must end, with the reason
+  EventReason abort_cause = EventReason::none;  // and its kind (estop | stopped | heartbeat_lost | stale_sensor)
   std::optional<std::string> note;   // a command clamped or rejected, to report
 };
 

@@ -88,7 +88,7 @@ void attitude_update(const SimModel& m, SimState& s, double dt) {
     s.mode = SportMode::fallen;
     s.stepping = false;
     const char* what = dir == 1 ? "forward (nose down)" : dir == -1 ? "backward" : dir == 2 ? "to the right" : "to the left";
-    s.events.push_back({s.t_s, "fall",
+    s.events.push_back({s.t_s, EventKind::fall,
                         std::string("tipped over ") + what + " at pitch " +
                             std::to_string(rad_to_deg(s.pitch_rad)) + " deg, roll " +
                             std::to_string(rad_to_deg(s.roll_rad)) + " deg"});

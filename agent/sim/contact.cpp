@@ -212,9 +212,9 @@ void contact_update(const SimModel& m, SimState& s, double dt) {
   s.max_penetration_m = std::max(s.max_penetration_m, deepest);
   if (touching && !s.in_contact) {
     s.events.push_back(
-        {s.t_s, "contact_begin", "footprint touches " + (with ? *with : std::string("a wall"))});
+        {s.t_s, EventKind::contact_begin, "footprint touches " + (with ? *with : std::string("a wall"))});
   } else if (!touching && s.in_contact) {
-    s.events.push_back({s.t_s, "contact_end", "footprint clear"});
+    s.events.push_back({s.t_s, EventKind::contact_end, "footprint clear"});
   }
   s.in_contact = touching;
   if (s.fallen) return;
@@ -226,7 +226,7 @@ void contact_update(const SimModel& m, SimState& s, double dt) {
     s.mode = SportMode::fallen;
     s.stepping = false;
     s.events.push_back(
-        {s.t_s, "fall",
+        {s.t_s, EventKind::fall,
          deep ? "a leg jammed against " + name + " (penetration " + std::to_string(deepest) + " m)"
               : "wedged against " + name + ": the walls held the commanded yaw stalled for " +
                     std::to_string(s.yaw_jam_s) + " s and a foot was caught"});

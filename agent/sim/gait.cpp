@@ -82,7 +82,7 @@ void touchdown(const SimModel& m, SimState& s, int i, bool squaring) {
     // legs and the one that finds no ground cannot hold the dive): the trot trips and the body pitches
     // into the step. The deliberate descent walks down at a slow constant speed and does not.
     s.pitch_rate_rps += deg_to_rad(rm.attitude.stumble_pitch_rate_dps);
-    s.events.push_back({s.t_s, "stumble", std::string(kFootNames[i]) + " foot stepped down " +
+    s.events.push_back({s.t_s, EventKind::stumble, std::string(kFootNames[i]) + " foot stepped down " +
                                               std::to_string(drop) + " m at " + std::to_string(s.ground_speed_mps) +
                                               " m/s, braking " + std::to_string(std::max(0.0, -s.ax_mps2)) + " m/s^2"});
   }

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include <nlohmann/json.hpp>
+#include "agent/robot/pacer.hpp"
 #include "agent/sim/sim.hpp"
 #include "agent/sim_dds/camera_service.hpp"
 #include "agent/sim_dds/faults.hpp"
@@ -85,7 +86,7 @@ class SimNode {
         video_responses_(pp_, unitree_api_msg_dds__Response__desc, dds::topics::kVideoResponse,
                          dds::topics::sport_request_qos()) {
     if (o.sportstate_hz > 0) model_.robot.odometry.rate_hz = o.sportstate_hz;
-    // The camera as agent/loop/sim_world.cpp builds it; the floor is drawn even without a track.
+    // The camera as agent/trial/sim_world.cpp builds it; the floor is drawn even without a track.
     const auto robot_json = load_json_file(o.robot_file);
     camera_model_ = parse_camera_model(JsonObject(robot_json, o.robot_file, "").object("camera"));
     camera_ = std::make_unique<CameraService>(
@@ -96,8 +97,9 @@ class SimNode {
   SimRunStats run(const std::atomic<bool>& stop) {
     const double dt = sim::kStep_s;
     const Clock::time_point wall_start = Clock::now();
-    Clock::time_point base = wall_start;
-    std::int64_t base_step = 0;
+    // Step k is due k * dt / scale of wall time after the start (re-based after an overload).
+    robot::Pacer pacer(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dt / o_.time_scale)),
+                       robot::kSimResyncAfter, wall_start);
     std::int64_t k = 0;
     double last_sport_stamp = -1.0, last_range_stamp = -1.0;
     std::fprintf(stdout, "s2d-sim: ready on domain %d, course %s, seed %llu, time scale %g\n", o_.domain,
@@ -112,19 +114,9 @@ class SimNode {
       ++k;
       publish(k, last_sport_stamp, last_range_stamp);
 
-      // Pace: step k is due at base + (k - base_step) * dt / scale of wall time.
-      const auto due = base + std::chrono::duration_cast<Clock::duration>(
-                                  std::chrono::duration<double>((k - base_step) * dt / o_.time_scale));
-      const auto now = Clock::now();
-      if (now < due) {
-        std::this_thread::sleep_until(due);
-      } else if (now - due > std::chrono::milliseconds(250)) {
-        // Far behind (machine overloaded): re-base instead of bursting to catch up.
-        base = now;
-        base_step = k;
-        ++stats_.late_resyncs;
-      }
+      pacer.wait();
     }
+    stats_.late_resyncs = pacer.resyncs();
     stats_.sim_t_s = state_.t_s;
     stats_.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
     stats_.lowstate = lowstate_.published;

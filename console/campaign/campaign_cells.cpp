@@ -48,8 +48,8 @@ double CampaignCell::dose_m() const {
   return (rate_hz && speed_mps) ? *speed_mps / *rate_hz : std::nan("");
 }
 
-loop::TrialOptions trial_options(const CampaignCell& c, std::uint64_t seed) {
-  loop::TrialOptions o;
+trial::TrialOptions trial_options(const CampaignCell& c, std::uint64_t seed) {
+  trial::TrialOptions o;
   o.kind = c.kind;
   o.seed = seed;
   o.cadence = c.cadence;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "agent/loop/trial_options.hpp"
+#include "agent/trial/trial_options.hpp"
 
 namespace s2d::campaign {
 
@@ -42,7 +42,7 @@ struct CampaignCell {
 };
 
 // The trial options of one trial of the cell (the shipped parameter, course and robot files).
-loop::TrialOptions trial_options(const CampaignCell& c, std::uint64_t seed);
+trial::TrialOptions trial_options(const CampaignCell& c, std::uint64_t seed);
 
 // The presets: ablation | corridor | e2e | line | paper. An n override (>= 1) replaces every cell's n.
 // Throws ConfigError for an unknown preset name or n < 1.

@@ -12,8 +12,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "agent/loop/lockstep.hpp"
-#include "agent/loop/trial_summary.hpp"
+#include "agent/trial/lockstep.hpp"
+#include "agent/trial/trial_summary.hpp"
 #include "agent/sim/robot_model.hpp"
 #include "console/campaign/campaign_plan.hpp"
 #include "console/campaign/h3.hpp"
@@ -41,28 +41,28 @@ struct PreparedCell {
   CampaignCell cell;
   std::string key;
   nav::NavParams params;
-  const loop::SimWorld* world = nullptr;
+  const trial::SimWorld* world = nullptr;
 };
 
 struct Files {
   std::string course, robot, base_params;
 };
 
-loop::TrialOptions options_for(const PreparedCell& c, std::uint64_t seed, const Files& f) {
-  loop::TrialOptions o = trial_options(c.cell, seed);
+trial::TrialOptions options_for(const PreparedCell& c, std::uint64_t seed, const Files& f) {
+  trial::TrialOptions o = trial_options(c.cell, seed);
   o.course_file = f.course;
   o.robot_file = f.robot;
   o.base_params_file = f.base_params;
   return o;
 }
 
-db::RoiFrame to_db_frame(loop::RoiFrame f) {
+db::RoiFrame to_db_frame(trial::RoiFrame f) {
   return {f.t_s, f.width_px, f.height_px, std::move(f.encoding), std::move(f.bytes)};
 }
 
 // Records one finished trial whole; returns its id. The queues are sized to hold the whole record, so
 // nothing is dropped however far the recording lags the producer.
-std::int64_t record_trial(const std::string& db_path, const db::TrialSpec& spec, loop::TrialRecord& rec,
+std::int64_t record_trial(const std::string& db_path, const db::TrialSpec& spec, trial::TrialRecord& rec,
                           const std::string& end_note) {
   db::RecorderOptions ro;
   ro.telemetry_capacity = std::max(ro.telemetry_capacity, rec.telemetry.size() + 1);
@@ -83,7 +83,7 @@ std::int64_t record_trial(const std::string& db_path, const db::TrialSpec& spec,
   return r.trial_id();
 }
 
-std::string headline_outcome(const loop::TrialSummary& s, const std::vector<TrialLabel>& labels) {
+std::string headline_outcome(const trial::TrialSummary& s, const std::vector<TrialLabel>& labels) {
   const std::string want = s.trial == "stair" ? "trace_criterion" : "ground_truth";
   for (const auto& l : labels)
     if (l.source == want) return l.outcome;
@@ -163,19 +163,19 @@ class Scheduler {
 
   void run_one(const PlannedTrial& t, db::TrialStore& labels) {
     const PreparedCell& c = cells_[t.cell];
-    const loop::TrialOptions opts = options_for(c, t.seed, files_);
-    loop::LockstepOptions lo;
+    const trial::TrialOptions opts = options_for(c, t.seed, files_);
+    trial::LockstepOptions lo;
     lo.seed = t.seed;
-    lo.max_duration_s = loop::default_max_duration_s(c.cell.kind);
-    lo.camera = loop::kind_uses_camera(c.cell.kind);
+    lo.max_duration_s = trial::default_max_duration_s(c.cell.kind);
+    lo.camera = trial::kind_uses_camera(c.cell.kind);
     lo.keep_roi_jpeg = lo.camera;  // the route follows the tape: keep what the camera saw ...
     lo.roi_keep_every = o_.roi_every;  // ... every n-th frame: rendering a kept ROI whole is the costly part
-    loop::TrialRecord rec = loop::run_lockstep_trial(*c.world, c.params, lo, c.cell.kind);
-    const loop::TrialSummary sum = loop::summarize(rec);
+    trial::TrialRecord rec = trial::run_lockstep_trial(*c.world, c.params, lo, c.cell.kind);
+    const trial::TrialSummary sum = trial::summarize(rec);
     db::TrialSpec spec;
     spec.kind = c.cell.kind;
     spec.origin = db::TrialOrigin::simulation;
-    spec.config_json = loop::options_json(opts);
+    spec.config_json = trial::options_json(opts);
     spec.seed = static_cast<std::int64_t>(t.seed);
     spec.software_version = software_version();
     spec.course_name = c.world->sim.course.name;
@@ -272,13 +272,13 @@ CampaignRunResult run_campaign(const std::vector<CampaignCell>& cells, const Cam
   // The store first (a file that is not a store is refused at once), then every cell's parameters and
   // every course's world: a bad value stops the campaign before it records anything.
   db::TrialStore store = db::TrialStore::open(o.db_path, db::TrialStore::Access::create);
-  std::map<std::string, loop::SimWorld> worlds;
+  std::map<std::string, trial::SimWorld> worlds;
   std::vector<PreparedCell> prepared;
   for (const auto& c : cells) {
     if (!worlds.count(c.kind))
-      worlds.emplace(c.kind, loop::load_sim_world(files.course, c.kind, files.robot));
+      worlds.emplace(c.kind, trial::load_sim_world(files.course, c.kind, files.robot));
     PreparedCell p{c, c.key(), {}, &worlds.at(c.kind)};
-    p.params = loop::resolve_params(options_for(p, 1, files));
+    p.params = trial::resolve_params(options_for(p, 1, files));
     prepared.push_back(std::move(p));
   }
   CampaignRunResult result;

@@ -99,7 +99,7 @@ E2eReport e2e_report(const db::TrialStore& store, const Study& s) {
       ++r.failure_modes[t->info.status_note.empty() ? outcome : t->info.status_note];
     }
     transitions.push_back(static_cast<double>(std::count_if(
-        events.begin(), events.end(), [](const TrialEvent& e) { return e.kind == "transition"; })));
+        events.begin(), events.end(), [](const TrialEvent& e) { return e.kind == EventKind::transition; })));
     if (any_label(*t, "intervention")) ++r.intervention_trials;
     if (std::any_of(truth.begin(), truth.end(), [](const TruthSample& x) { return x.contact != 0; }))
       ++r.contact_trials;

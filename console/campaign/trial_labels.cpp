@@ -18,11 +18,11 @@ std::string trace_outcome(const StairTraceLabel& l, bool overshoot) {
 
 }  // namespace
 
-std::string trial_end_note(const loop::TrialSummary& s) {
+std::string trial_end_note(const trial::TrialSummary& s) {
   return s.success ? "completed" : s.failure_mode;
 }
 
-std::vector<TrialLabel> trial_labels(const loop::TrialSummary& s, const std::string& software_version) {
+std::vector<TrialLabel> trial_labels(const trial::TrialSummary& s, const std::string& software_version) {
   const std::string trace_coder = "s2d " + software_version;
   const std::string sim = "simulator";
   std::vector<TrialLabel> out;

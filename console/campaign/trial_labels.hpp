@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "agent/loop/trial_summary.hpp"
+#include "agent/trial/trial_summary.hpp"
 
 namespace s2d::campaign {
 
@@ -18,9 +18,9 @@ struct TrialLabel {
   std::string note;     // the figures the label rests on
 };
 
-std::vector<TrialLabel> trial_labels(const loop::TrialSummary& s, const std::string& software_version);
+std::vector<TrialLabel> trial_labels(const trial::TrialSummary& s, const std::string& software_version);
 
 // The trial's end note in the store: "completed" or the failure mode (Table 5's failure modes).
-std::string trial_end_note(const loop::TrialSummary& s);
+std::string trial_end_note(const trial::TrialSummary& s);
 
 }  // namespace s2d::campaign

@@ -4,10 +4,10 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "agent/loop/lockstep.hpp"
-#include "agent/loop/trace_csv.hpp"
-#include "agent/loop/trial_options.hpp"
-#include "agent/loop/trial_summary.hpp"
+#include "agent/trial/lockstep.hpp"
+#include "agent/trial/trace_csv.hpp"
+#include "agent/trial/trial_options.hpp"
+#include "agent/trial/trial_summary.hpp"
 #include "agent/sim/robot_model.hpp"
 #include "console/cli/cli_util.hpp"
 
@@ -15,14 +15,14 @@ namespace s2d::cli {
 namespace {
 
 struct RunOptions {
-  loop::TrialOptions trial;
+  trial::TrialOptions trial;
   std::string trace;
   bool json = false;
   bool events = false;
   double max_duration_s = -1;
 };
 
-void print_summary(const loop::TrialSummary& s) {
+void print_summary(const trial::TrialSummary& s) {
   std::cout << fmt::format("trial {} seed {}: {} in {:.2f} s, {} transitions{}\n", s.trial, s.seed,
                            s.success ? "SUCCESS" : "FAILURE", s.duration_s, s.transitions,
                            s.failure_mode.empty() ? "" : " (" + s.failure_mode + ")");
@@ -55,25 +55,25 @@ void run(RunOptions& o) {
   require_readable_file("--course-file", t.course_file);
   require_readable_file("--robot-file", t.robot_file);
   if (!o.trace.empty()) require_writable_target("--trace", o.trace);
-  const nav::NavParams params = loop::resolve_params(t);
-  const loop::SimWorld world = loop::load_sim_world(t.course_file, t.kind, t.robot_file);
-  loop::LockstepOptions lo;
+  const nav::NavParams params = trial::resolve_params(t);
+  const trial::SimWorld world = trial::load_sim_world(t.course_file, t.kind, t.robot_file);
+  trial::LockstepOptions lo;
   lo.seed = t.seed;
-  lo.max_duration_s = o.max_duration_s > 0 ? o.max_duration_s : loop::default_max_duration_s(t.kind);
-  lo.camera = loop::kind_uses_camera(t.kind);
-  const loop::TrialRecord rec = loop::run_lockstep_trial(world, params, lo, t.kind);
-  const loop::TrialSummary sum = loop::summarize(rec);
+  lo.max_duration_s = o.max_duration_s > 0 ? o.max_duration_s : trial::default_max_duration_s(t.kind);
+  lo.camera = trial::kind_uses_camera(t.kind);
+  const trial::TrialRecord rec = trial::run_lockstep_trial(world, params, lo, t.kind);
+  const trial::TrialSummary sum = trial::summarize(rec);
   if (!o.trace.empty()) {
     std::ofstream out(o.trace);
     if (!out) throw UsageError(fmt::format("--trace {}: cannot write", o.trace));
-    loop::write_trial_trace_csv(out, rec);
+    trial::write_trial_trace_csv(out, rec);
   }
   if (o.json) {
-    std::cout << loop::to_json(sum).dump() << "\n";
+    std::cout << trial::to_json(sum).dump() << "\n";
   } else {
     print_summary(sum);
     if (o.events)
-      for (const auto& e : rec.events) std::cout << fmt::format("  {:8.3f} {}: {}\n", e.t_s, e.kind, e.detail);
+      for (const auto& e : rec.events) std::cout << fmt::format("  {:8.3f} {}: {}\n", e.t_s, to_string(e.kind), e.detail);
   }
   if (!sum.success) set_exit_code(kExitFailure);
 }

@@ -46,7 +46,7 @@ void run(const SimOptions& o) {
                            duration, o.course, o.seed, o.out);
   std::cout << fmt::format("  final pose x={:.3f} y={:.3f} yaw={:.1f} deg, on_top={}, fall={}\n", last.x_m, last.y_m,
                            last.yaw_deg, int(last.on_top), int(last.fall));
-  for (const auto& e : events) std::cout << fmt::format("  {:8.3f} s {}: {}\n", e.t_s, e.kind, e.detail);
+  for (const auto& e : events) std::cout << fmt::format("  {:8.3f} s {}: {}\n", e.t_s, to_string(e.kind), e.detail);
 }
 
 const CommandRegistration reg(20, [](CLI::App& app) {

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "agent/loop/trial_options.hpp"
+#include "agent/trial/trial_options.hpp"
 #include "console/cli/cli_util.hpp"
 #include "console/dds/stop_signal.hpp"
 #include "console/dds/trial_client.hpp"
@@ -38,7 +38,7 @@ struct TrialArgs {
   double agent_timeout_s = 10;
   double timeout_s = 0;  // 0 = the kind's default duration + 30 s
   bool wait = false;
-  loop::TrialOptions trial;
+  trial::TrialOptions trial;
   double max_duration_s = 0;
 };
 
@@ -68,7 +68,7 @@ console::TrialRequest build_request(TrialArgs& a) {
   if (t.margin_deg) require_range("--margin", *t.margin_deg, 0.1, 89.0);
   if (a.max_duration_s != 0) require_range("--max-duration", a.max_duration_s, 0.1, 600.0);
   for (const auto& f : t.param_files) require_readable_file("--params", f);
-  (void)loop::resolve_params(t);  // every value and setting checked against the parameter model
+  (void)trial::resolve_params(t);  // every value and setting checked against the parameter model
   console::TrialRequest r;
   r.kind = t.kind;
   r.seed = t.seed;
@@ -101,7 +101,7 @@ void start(TrialArgs& a) {
   const double end_timeout_s =
       a.timeout_s > 0
           ? a.timeout_s
-          : (req.max_duration_s ? *req.max_duration_s : loop::default_max_duration_s(req.kind)) + 30.0;
+          : (req.max_duration_s ? *req.max_duration_s : trial::default_max_duration_s(req.kind)) + 30.0;
   console::install_stop_signals();
   dds::Participant pp(a.domain);
   console::TrialClient client(pp, a.console_id);

@@ -317,7 +317,7 @@ TrialTrack* DdsRecorder::Impl::open_trial(const EventMsg& e, SteadyTime now, Loc
     t->store->record(ev);
     ++t->info.received.events;
   };
-  store_event(TrialEvent{e.t_s, e.kind, e.detail});
+  store_event(event_from_text(e.t_s, e.kind, e.detail));
   if (auto p = pending.find(e.trial_uid); p != pending.end()) {
     for (const auto& ev : p->second) store_event(ev);
     pending.erase(p);
@@ -410,7 +410,7 @@ void DdsRecorder::Impl::handle_event(const EventMsg& e, const std::set<std::uint
       if (q.empty()) pending.erase(e.trial_uid);
       return;
     }
-    q.push_back(TrialEvent{e.t_s, e.kind, e.detail});
+    q.push_back(event_from_text(e.t_s, e.kind, e.detail));
     return;
   }
   record_event(*it->second, e, now, opt.close_grace_s);

@@ -26,7 +26,7 @@ AgentEvent event_from_wire(const s2d_msg_TrialEvent& m) {  // throws msg::WireEr
                     w.command_seq,
                     w.stamp_ns,
                     w.event.t_s,
-                    std::move(w.event.kind),
+                    to_string(w.event.kind),
                     std::move(w.event.detail),
                     std::move(w.json)};
 }

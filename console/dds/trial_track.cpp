@@ -89,7 +89,7 @@ std::optional<EventMsg> copy_event(const s2d_msg_TrialEvent& m, HostileCounts& r
   try {
     auto w = msg::from_msg(m);
     return EventMsg{
-        w.trial_uid,      w.stamp_ns, w.event.t_s, std::move(w.event.kind), std::move(w.event.detail),
+        w.trial_uid,      w.stamp_ns, w.event.t_s, to_string(w.event.kind), std::move(w.event.detail),
         std::move(w.json)};
   } catch (const msg::WireError&) {
     ++refused.invalid_field;
@@ -145,7 +145,7 @@ void record_event(TrialTrack& t, const EventMsg& e, SteadyTime now, double grace
     detail += detail.empty() ? e.json : " " + e.json;
     t.info.end_summary_json = e.json;
   }
-  t.store->record(TrialEvent{e.t_s, e.kind, detail});
+  t.store->record(event_from_text(e.t_s, e.kind, detail));
   ++t.info.received.events;
   if (is_end(e.kind) && !t.close_at) {
     t.close_at =

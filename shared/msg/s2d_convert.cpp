@@ -159,7 +159,7 @@ s2d_msg_TrialEvent to_msg(const TrialEventWire& w) {
   m.command_seq = w.command_seq;
   m.stamp_ns = w.stamp_ns;
   m.t_s = w.event.t_s;
-  put(m.kind, w.event.kind);
+  put(m.kind, std::string(to_string(w.event.kind)));
   m.detail = borrow(w.event.detail);
   m.json = borrow(w.json);
   return m;
@@ -173,8 +173,11 @@ TrialEventWire from_msg(const s2d_msg_TrialEvent& m) {
   w.command_seq = m.command_seq;
   w.stamp_ns = m.stamp_ns;
   w.event.t_s = m.t_s;
-  w.event.kind = get(m.kind, "trial_event.kind");
-  w.event.detail = m.detail ? m.detail : "";
+  try {
+    w.event = event_from_text(m.t_s, get(m.kind, "trial_event.kind"), m.detail ? m.detail : "");
+  } catch (const std::invalid_argument& e) {
+    throw WireError(std::string("trial_event.kind: ") + e.what());
+  }
   w.json = m.json ? m.json : "";
   return w;
 }

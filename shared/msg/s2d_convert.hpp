@@ -57,7 +57,7 @@ s2d_msg_TrialEvent to_msg(const TrialEventWire& w);    // borrows event.detail a
 TrialEventWire from_msg(const s2d_msg_TrialEvent& m);  // null strings read as ""; throws WireError
 
 // ---- rt/s2d/roi ------------------------------------------------------------------------------------
-// A compressed camera ROI frame; maps 1:1 onto loop::RoiFrame and db::RoiFrame.
+// A compressed camera ROI frame; maps 1:1 onto trial::RoiFrame and db::RoiFrame.
 struct RoiImageWire {
   std::uint64_t trial_uid = 0;
   std::uint32_t seq = 0;  // frame number within the trial

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "shared/trace/events.hpp"
+
 namespace s2d {
 
 // The seven upper states of the coordinator (Section 3.4).
@@ -21,7 +23,10 @@ enum class UpperState : std::uint8_t {
   STAIR_TRAVERSAL = 5,
   EXIT = 6,
 };
-const char* to_string(UpperState s);
+inline constexpr NameTable<UpperState, 7> kUpperStateNames{
+    {"LINE_FOLLOW", "OBSTACLE_DETECTED", "AVOIDANCE", "NARROW_CORRIDOR", "LINE_REACQUIRE", "STAIR_TRAVERSAL", "EXIT"}};
+inline const char* to_string(UpperState s) { return kUpperStateNames.name(s); }
+inline std::optional<UpperState> parse_upper_state(std::string_view s) { return kUpperStateNames.parse(s); }
 
 // Foot order of every foot array: FR, FL, RR, RL (Unitree's order).
 enum Foot : int { kFR = 0, kFL = 1, kRR = 2, kRL = 3 };
@@ -72,12 +77,32 @@ struct TruthSample {
   float far_edge_m = 0;             // distance from the front foot row to the top level's far edge, m (+ inside)
 };
 
-// A discrete thing that happened, with its reason. Producers: coordinator, loop driver, sim.
+// A discrete thing that happened, with its reason. Producers: coordinator, sub-controllers, trial
+// runner, simulator. Code reads the typed fields; `detail` is the human text and is never parsed
+// (except by event_from_text, at the store's and the wire's edge).
 struct TrialEvent {
   double t_s = 0.0;
-  std::string kind;    // transition | sub_transition | watchdog | arrival | lost_line | line_recovered | stumble |
-                       // contact_begin | contact_end | fall | finished | aborted | info
-  std::string detail;  // human-readable, e.g. "LINE_FOLLOW -> OBSTACLE_DETECTED: front range 0.48 m < 0.50 m"
+  EventKind kind = EventKind::info;
+  std::string detail;                         // e.g. "LINE_FOLLOW -> OBSTACLE_DETECTED: front range 0.48 m < 0.50 m"
+  EventMachine machine = EventMachine::none;  // transition: upper; sub_transition: the sub-controller
+  std::uint8_t from_state = 0;                // the machine's state before (UpperState, StairPhase, ...)
+  std::uint8_t to_state = 0;                  // and after
+  EventReason reason = EventReason::none;     // why (transitions, failures, trial_end)
+  double value = 0.0;                         // the kind's figure: line_recovered = recovery latency, s
 };
+
+// An upper-state transition event.
+TrialEvent upper_transition(double t_s, UpperState from, UpperState to, EventReason reason, std::string detail);
+// A sub-controller's phase change; `from` and `to` are values of that machine's phase enum.
+TrialEvent sub_transition(double t_s, EventMachine machine, std::uint8_t from, std::uint8_t to, std::string detail);
+inline bool is_transition_to(const TrialEvent& e, UpperState to) {
+  return e.kind == EventKind::transition && e.machine == EventMachine::upper &&
+         e.to_state == static_cast<std::uint8_t>(to);
+}
+
+// An event as the store, the wire or a CSV file hold it (kind name, detail text): the kind parsed
+// (std::invalid_argument naming it if unknown) and an upper transition's states read back from its
+// detail's "FROM -> TO" prefix, the form upper_transition events are written in.
+TrialEvent event_from_text(double t_s, std::string_view kind, std::string detail);
 
 }  // namespace s2d

@@ -5,7 +5,7 @@ target_include_directories(test_agent_sim PRIVATE ${S2D_ROOT})
 add_dependencies(test_agent_sim s2d-agent)
 
 if(TARGET s2d-sim)
-  s2d_add_test(test_agent_go2 SOURCES test_agent_go2.cpp LIBS s2d_dds s2d_msg_convert s2d_loop s2d_go2
+  s2d_add_test(test_agent_go2 SOURCES test_agent_go2.cpp LIBS s2d_dds s2d_msg_convert s2d_trial s2d_go2
     nlohmann_json::nlohmann_json TIMEOUT 90 ENV "CYCLONEDDS_URI=file://${S2D_ASSETS_DIR}/cyclonedds-loopback.xml")
   target_include_directories(test_agent_go2 PRIVATE ${S2D_ROOT})
   add_dependencies(test_agent_go2 s2d-agent s2d-sim)

@@ -148,13 +148,13 @@ class TestConsole {
     return hit;
   }
   std::optional<msg::TrialEventWire> wait_kind(const std::string& kind, double timeout_s) {
-    return wait_event([&](const msg::TrialEventWire& e) { return e.event.kind == kind; }, timeout_s);
+    return wait_event([&](const msg::TrialEventWire& e) { return to_string(e.event.kind) == kind; }, timeout_s);
   }
   // The first terminal event (finished | aborted) of trial `uid`.
   std::optional<msg::TrialEventWire> wait_end(std::uint64_t uid, double timeout_s) {
     return wait_event(
         [&](const msg::TrialEventWire& e) {
-          return e.trial_uid == uid && (e.event.kind == "finished" || e.event.kind == "aborted");
+          return e.trial_uid == uid && (e.event.kind == EventKind::finished || e.event.kind == EventKind::aborted);
         },
         timeout_s);
   }

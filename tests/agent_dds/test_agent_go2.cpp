@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
-#include "agent/loop/lockstep.hpp"
-#include "agent/loop/trial_options.hpp"
-#include "agent/loop/trial_summary.hpp"
+#include "agent/trial/lockstep.hpp"
+#include "agent/trial/trial_options.hpp"
+#include "agent/trial/trial_summary.hpp"
 #include "agent/sim/robot_model.hpp"
 #include "shared/go2/go2_api.hpp"
 #include "shared/go2/go2_state.hpp"
@@ -63,20 +63,20 @@ int sim_resyncs(const std::string& log) {
 // very point); at 50 Hz the same trial has margin.
 constexpr double kRateHz = 50.0;
 
-loop::TrialSummary lockstep(const std::string& kind, std::uint64_t seed) {
-  loop::TrialOptions t;
+trial::TrialSummary lockstep(const std::string& kind, std::uint64_t seed) {
+  trial::TrialOptions t;
   t.kind = kind;
   t.seed = seed;
   t.rate_hz = kRateHz;
   t.course_file = default_course_file();
   t.robot_file = sim::default_robot_file();
-  const auto params = loop::resolve_params(t);
-  const auto world = loop::load_sim_world(t.course_file, kind, t.robot_file);
-  loop::LockstepOptions lo;
+  const auto params = trial::resolve_params(t);
+  const auto world = trial::load_sim_world(t.course_file, kind, t.robot_file);
+  trial::LockstepOptions lo;
   lo.seed = seed;
-  lo.max_duration_s = loop::default_max_duration_s(kind);
-  lo.camera = loop::kind_uses_camera(kind);
-  return loop::summarize(loop::run_lockstep_trial(world, params, lo, kind));
+  lo.max_duration_s = trial::default_max_duration_s(kind);
+  lo.camera = trial::kind_uses_camera(kind);
+  return trial::summarize(trial::run_lockstep_trial(world, params, lo, kind));
 }
 
 // Runs one trial over DDS and returns its terminal event; `resyncs` = the simulator's clock re-bases.
@@ -138,7 +138,7 @@ TEST(AgentGo2, DroppedLowstateAbortsWithTheStaleReason) {
   ASSERT_TRUE(acc);
   const auto end = c.wait_end(acc->trial_uid, 15.0);
   ASSERT_TRUE(end);
-  EXPECT_EQ(end->event.kind, "aborted");
+  EXPECT_EQ(end->event.kind, EventKind::aborted);
   EXPECT_NE(end->event.detail.find("stale sensor stream: no rt/lowstate"), std::string::npos)
       << end->event.detail;
   EXPECT_EQ(nlohmann::json::parse(end->json)["failure_mode"], "stale_sensor");
@@ -209,7 +209,7 @@ TEST(AgentGo2, KilledSimulatorStopsTheTrialWithTheReason) {
   p.sim.stop();  // the robot disappears
   const auto end = c.wait_end(acc->trial_uid, 5.0);
   ASSERT_TRUE(end);
-  EXPECT_EQ(end->event.kind, "aborted");
+  EXPECT_EQ(end->event.kind, EventKind::aborted);
   EXPECT_NE(end->event.detail.find("stale sensor stream: no rt/lowstate"), std::string::npos)
       << end->event.detail;
   EXPECT_TRUE(p.agent.running());

@@ -46,7 +46,7 @@ TEST(AgentSim, StartIsAnsweredAcceptedStartedFinishedWithSummaryAndTelemetry) {
 
   const auto end = a.wait_end(uid, 15.0);
   ASSERT_TRUE(end);
-  EXPECT_EQ(end->event.kind, "finished") << end->event.detail;
+  EXPECT_EQ(end->event.kind, EventKind::finished) << end->event.detail;
   const auto sum = nlohmann::json::parse(end->json);
   for (const char* k : {"trial", "seed", "success", "duration_s", "transitions", "failure_mode",
                         "truth_outcome", "arrival_rule", "min_pitch_deg", "watchdog"})
@@ -60,7 +60,7 @@ TEST(AgentSim, StartIsAnsweredAcceptedStartedFinishedWithSummaryAndTelemetry) {
   EXPECT_GT(sum["iterations"].get<int>(), 50);
   // Every event of the trial names it and answers the start.
   for (const auto& e : a.events())
-    if (e.event.kind == "transition") {
+    if (e.event.kind == EventKind::transition) {
       EXPECT_EQ(e.trial_uid, uid);
       EXPECT_EQ(e.command_seq, seq);
     }
@@ -79,7 +79,7 @@ TEST(AgentSim, SecondConsoleIsRejectedWhileTheFirstHoldsTheLease) {
       [&](const msg::TrialEventWire& e) { return e.console_id == "console-b" && e.command_seq == bseq; },
       5.0);
   ASSERT_TRUE(rej);
-  EXPECT_EQ(rej->event.kind, "rejected");
+  EXPECT_EQ(rej->event.kind, EventKind::rejected);
   EXPECT_NE(rej->event.detail.find("lease held by console console-a"), std::string::npos)
       << rej->event.detail;
   // B may not stop A's trial either; A may.
@@ -88,16 +88,16 @@ TEST(AgentSim, SecondConsoleIsRejectedWhileTheFirstHoldsTheLease) {
       [&](const msg::TrialEventWire& e) { return e.console_id == "console-b" && e.command_seq == bstop; },
       5.0);
   ASSERT_TRUE(rej2);
-  EXPECT_EQ(rej2->event.kind, "rejected");
+  EXPECT_EQ(rej2->event.kind, EventKind::rejected);
   a.send("stop");
   const auto end = a.wait_end(acc->trial_uid, 5.0);
   ASSERT_TRUE(end);
-  EXPECT_EQ(end->event.kind, "aborted");
+  EXPECT_EQ(end->event.kind, EventKind::aborted);
   EXPECT_NE(end->event.detail.find("stopped by console console-a"), std::string::npos) << end->event.detail;
   // The lease is free again: B's start is accepted.
   b.send("start", kShortStair);
   const auto acc_b = b.wait_event(
-      [&](const msg::TrialEventWire& e) { return e.console_id == "console-b" && e.event.kind == "accepted"; },
+      [&](const msg::TrialEventWire& e) { return e.console_id == "console-b" && e.event.kind == EventKind::accepted; },
       10.0);
   EXPECT_TRUE(acc_b);
 }
@@ -113,11 +113,11 @@ TEST(AgentSim, EstopAbortsTheTrialAndLatchesUntilCleared) {
   b.send("estop");  // any console may e-stop
   const auto end = a.wait_end(acc->trial_uid, 5.0);
   ASSERT_TRUE(end);
-  EXPECT_EQ(end->event.kind, "aborted");
+  EXPECT_EQ(end->event.kind, EventKind::aborted);
   EXPECT_EQ(end->event.detail, "e-stop");
   const auto& evs = a.events();  // the estop event answered B's command before the trial ended
   EXPECT_TRUE(std::any_of(evs.begin(), evs.end(), [](const msg::TrialEventWire& e) {
-    return e.event.kind == "estop" && e.console_id == "console-b";
+    return e.event.kind == EventKind::estop && e.console_id == "console-b";
   }));
   // Latched: a start is rejected, now and a while later.
   for (int i = 0; i < 2; ++i) {
@@ -125,7 +125,7 @@ TEST(AgentSim, EstopAbortsTheTrialAndLatchesUntilCleared) {
     const auto r = a.wait_event(
         [&](const msg::TrialEventWire& e) { return e.console_id == "console-a" && e.command_seq == s; }, 5.0);
     ASSERT_TRUE(r);
-    EXPECT_EQ(r->event.kind, "rejected");
+    EXPECT_EQ(r->event.kind, EventKind::rejected);
     EXPECT_NE(r->event.detail.find("e-stop latched"), std::string::npos) << r->event.detail;
     std::this_thread::sleep_for(std::chrono::milliseconds(700));
   }
@@ -135,7 +135,7 @@ TEST(AgentSim, EstopAbortsTheTrialAndLatchesUntilCleared) {
   const auto r = a.wait_event(
       [&](const msg::TrialEventWire& e) { return e.console_id == "console-a" && e.command_seq == s; }, 10.0);
   ASSERT_TRUE(r);
-  EXPECT_EQ(r->event.kind, "accepted") << r->event.detail;
+  EXPECT_EQ(r->event.kind, EventKind::accepted) << r->event.detail;
 }
 
 TEST(AgentSim, BadConfigurationIsRejectedWithTheReason) {
@@ -157,7 +157,7 @@ TEST(AgentSim, BadConfigurationIsRejectedWithTheReason) {
     const std::uint64_t s = a.send("start", c.json);
     const auto r = a.wait_event([&](const msg::TrialEventWire& e) { return e.command_seq == s; }, 5.0);
     ASSERT_TRUE(r) << c.json;
-    EXPECT_EQ(r->event.kind, "rejected") << c.json;
+    EXPECT_EQ(r->event.kind, EventKind::rejected) << c.json;
     EXPECT_NE(r->event.detail.find(c.names), std::string::npos) << c.json << " -> " << r->event.detail;
     EXPECT_EQ(r->trial_uid, 0u);
   }
@@ -175,7 +175,7 @@ TEST(AgentSim, LostHeartbeatStopsTheTrial) {
   a.set_heartbeat(false);
   const auto end = a.wait_end(acc->trial_uid, 5.0);
   ASSERT_TRUE(end);
-  EXPECT_EQ(end->event.kind, "aborted");
+  EXPECT_EQ(end->event.kind, EventKind::aborted);
   EXPECT_NE(end->event.detail.find("heartbeat lost"), std::string::npos) << end->event.detail;
   const auto sum = nlohmann::json::parse(end->json);
   EXPECT_EQ(sum["failure_mode"], "heartbeat_lost");

@@ -73,7 +73,18 @@ TEST(RealtimeTrial, LineTrialRunsTheCoordinatorAndTheCameraPipeline) {
   run(trial, controls);
   const auto& r = trial.record();
   EXPECT_EQ(r.failure_mode, "timeout");
+  EXPECT_EQ(r.failure, EventReason::timeout);
   EXPECT_TRUE(trial.abort_reason().empty());
+  // Ended by the one runner as the lockstep driver ends it (tests/trial: LockstepTrial): a trial_end
+  // event with reason timeout, in the record and sent to the sink.
+  auto is_timeout_end = [](const TrialEvent& e) {
+    return e.kind == EventKind::trial_end && e.reason == EventReason::timeout;
+  };
+  EXPECT_EQ(std::count_if(r.events.begin(), r.events.end(), is_timeout_end), 1);
+  {
+    std::lock_guard lk(sink.m);
+    EXPECT_EQ(std::count_if(sink.events.begin(), sink.events.end(), is_timeout_end), 1);
+  }
   ASSERT_GT(r.telemetry.size(), 50u);
   EXPECT_EQ(static_cast<std::size_t>(sink.telemetry_n.load()), r.telemetry.size());
   EXPECT_EQ(r.truth.size(), r.telemetry.size());   // the sim backend offers truth at every iteration

@@ -148,7 +148,7 @@ TEST(CampaignPlan, OrderIsASeededShuffleAcrossCells) {
 }
 
 TEST(CampaignLabels, OneLabelPerSourceInTheKindsVocabulary) {
-  loop::TrialSummary s;
+  trial::TrialSummary s;
   s.trial = "stair";
   s.success = false;
   s.failure_mode = "timeout";
@@ -166,7 +166,7 @@ TEST(CampaignLabels, OneLabelPerSourceInTheKindsVocabulary) {
   EXPECT_EQ(l[2].source, "ground_truth");
   EXPECT_EQ(l[2].outcome, "non_arrival");
 
-  loop::TrialSummary c;
+  trial::TrialSummary c;
   c.trial = "corridor";
   c.success = true;
   c.corridor.wall_contact = true;
@@ -175,7 +175,7 @@ TEST(CampaignLabels, OneLabelPerSourceInTheKindsVocabulary) {
   c.failure_mode = "fall";
   EXPECT_EQ(trial_labels(c, "0.1.0").at(0).outcome, "fall");
 
-  loop::TrialSummary e;
+  trial::TrialSummary e;
   e.trial = "e2e";
   e.failure_mode = "timeout";
   EXPECT_EQ(trial_labels(e, "0.1.0").at(0).outcome, "failure");

@@ -159,7 +159,7 @@ TEST(DdsRecorder, RecordsAWholeTrialFromAnotherProcess) {
 
   const auto events = store.events(tr.trial_id);
   std::vector<std::string> kinds;
-  for (const auto& e : events) kinds.push_back(e.kind);
+  for (const auto& e : events) kinds.push_back(to_string(e.kind));
   EXPECT_EQ(kinds, (std::vector<std::string>{"started", "transition", "sub_transition", "finished"}));
   EXPECT_NE(events.back().detail.find(test::kSummaryJson), std::string::npos);
 
@@ -207,7 +207,7 @@ TEST(DdsRecorder, AgentKilledMidTrialLeavesAnInterruptedReadableTrial) {
   ASSERT_EQ(static_cast<std::int64_t>(tel.size()), tr.received.telemetry);
   ASSERT_GE(tel.size(), 150u);
   for (const auto& s : tel) expect_telemetry_equal(s, test::expected_telemetry(iteration_of(s.t_s)));
-  EXPECT_EQ(store.events(tr.trial_id).front().kind, "started");
+  EXPECT_EQ(store.events(tr.trial_id).front().kind, EventKind::started);
   EXPECT_TRUE(db::check_store(db).ok());
 }
 
@@ -363,7 +363,7 @@ TEST(DdsRecorder, SamplesBeforeTheirStartedAreHeldAndReplayedInOrder) {
   // Truth (no trial id) taken while no trial was open is held as well.
   EXPECT_EQ(store.truth(tr.trial_id).size(), static_cast<std::size_t>(kIterations / test::kTruthEvery));
   std::vector<std::string> kinds;
-  for (const auto& e : store.events(tr.trial_id)) kinds.push_back(e.kind);
+  for (const auto& e : store.events(tr.trial_id)) kinds.push_back(to_string(e.kind));
   EXPECT_EQ(kinds, (std::vector<std::string>{"started", "transition", "finished"}));
   EXPECT_TRUE(db::check_store(db).ok());
 }

@@ -57,7 +57,7 @@ console::DdsRecorderOptions options(const std::string& db) {
 
 std::vector<std::string> event_kinds(const std::vector<TrialEvent>& ev) {
   std::vector<std::string> k;
-  for (const auto& e : ev) k.push_back(e.kind);
+  for (const auto& e : ev) k.push_back(to_string(e.kind));
   return k;
 }
 
@@ -201,7 +201,7 @@ TEST(RecordAgent, SimKilledMidTrialRecordsTheAgentsAbortWithItsReason) {
   EXPECT_EQ(info.status_note, end->detail);  // the agent's reason, as the console saw it
   const auto events = store.events(tr.trial_id);
   ASSERT_FALSE(events.empty());
-  EXPECT_EQ(events.back().kind, "aborted");
+  EXPECT_EQ(events.back().kind, EventKind::aborted);
   EXPECT_EQ(events.back().detail.rfind(end->detail, 0), 0u) << events.back().detail;
   EXPECT_TRUE(db::check_store(db).ok());
 }

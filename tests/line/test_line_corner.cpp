@@ -87,7 +87,7 @@ struct CornerRun {
   }
   int count(const std::string& kind) const {
     int n = 0;
-    for (const auto& e : events) n += e.kind == kind;
+    for (const auto& e : events) n += to_string(e.kind) == std::string(kind);
     return n;
   }
 };
@@ -122,7 +122,7 @@ TEST(LineCorner, WalksOnBlindThenTurnsOntoTheNewLegClosedOnTheImuYaw) {
     const CornerRun r = run(p, w, 6.0);
     // The corner is announced as soon as its sideways run is in view, then walked to blind.
     ASSERT_FALSE(r.events.empty());
-    EXPECT_EQ(r.events[0].kind, "sub_transition");
+    EXPECT_EQ(r.events[0].kind, EventKind::sub_transition);
     EXPECT_NE(r.events[0].detail.find(side > 0 ? "turns left" : "turns right"), std::string::npos);
     const auto approach = r.first(LineFollowMode::corner_approach),
                turn = r.first(LineFollowMode::corner_turn), exit = r.first(LineFollowMode::corner_exit);
@@ -181,7 +181,7 @@ TEST(LineCorner, NoLineAfterTheTurnIsADropoutThatRecovers) {
   ASSERT_TRUE(exit);
   ASSERT_EQ(r.count("lost_line"), 1);
   for (const auto& e : r.events)
-    if (e.kind == "lost_line") {
+    if (e.kind == EventKind::lost_line) {
       EXPECT_NE(e.detail.find("after the corner"), std::string::npos) << e.detail;
       EXPECT_GE(e.t_s, r.steps[*exit].t_s);
       EXPECT_LT(e.t_s, r.steps[*exit].t_s + kFramePeriod_s + 1e-9);
@@ -198,7 +198,7 @@ TEST(LineCorner, NoLineAfterTheTurnIsADropoutThatRecovers) {
   const double t = r.steps[*dropout].t_s + 0.4;
   const LineFollowOutput out = line_follow_step(p, r.state, &m, robot, t);
   ASSERT_EQ(out.events.size(), 1u);
-  EXPECT_EQ(out.events[0].kind, "line_recovered");
+  EXPECT_EQ(out.events[0].kind, EventKind::line_recovered);
   EXPECT_NEAR(r.state.last_recovery_latency_s, 0.4, 1e-9);
   EXPECT_EQ(out.mode, LineFollowMode::tracking);
 }
@@ -216,7 +216,7 @@ TEST(LineCorner, ACornerNotReachedInTimeStopsTheRobot) {
   EXPECT_EQ(r.state.lost_line_events, 1);
   int infos = 0;
   for (const auto& e : r.events)
-    if (e.kind == "info") {
+    if (e.kind == EventKind::info) {
       ++infos;
       EXPECT_NE(e.detail.find("corner"), std::string::npos);
       EXPECT_GT(e.t_s, p.corner_timeout_s);

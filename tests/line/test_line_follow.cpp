@@ -54,7 +54,7 @@ LineFollowParams params() {
 std::vector<TrialEvent> of_kind(const std::vector<TrialEvent>& events, const std::string& kind) {
   std::vector<TrialEvent> out;
   for (const auto& e : events)
-    if (e.kind == kind) out.push_back(e);
+    if (to_string(e.kind) == std::string(kind)) out.push_back(e);
   return out;
 }
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "agent/loop/lockstep.hpp"
-#include "agent/loop/sim_world.hpp"
+#include "agent/trial/lockstep.hpp"
+#include "agent/trial/sim_world.hpp"
 #include "agent/nav/nav_params.hpp"
 #include "shared/course/course.hpp"
 
@@ -54,19 +54,19 @@ int count_containing(const std::vector<TrialEvent>& events, const std::string& k
                      double before_t_s = 1e9) {
   int n = 0;
   for (const auto& e : events)
-    n += e.kind == kind && e.t_s < before_t_s && e.detail.find(text) != std::string::npos;
+    n += to_string(e.kind) == std::string(kind) && e.t_s < before_t_s && e.detail.find(text) != std::string::npos;
   return n;
 }
 
 TEST(LineTrial, TheShippedLineCourseIsFollowedToItsEndOnTenSeeds) {
-  const loop::SimWorld w = loop::load_sim_world(default_course_file(), "line", sim::default_robot_file());
+  const trial::SimWorld w = trial::load_sim_world(default_course_file(), "line", sim::default_robot_file());
   const nav::NavParams p = nav::load_nav_params(nav::default_params_file());
   const Track& t = *w.sim.course.track;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     SCOPED_TRACE(seed);
-    loop::LockstepOptions o;
+    trial::LockstepOptions o;
     o.seed = seed;
-    const loop::TrialRecord rec = loop::run_lockstep_trial(w, p, o, "line");
+    const trial::TrialRecord rec = trial::run_lockstep_trial(w, p, o, "line");
     EXPECT_TRUE(rec.finished && !rec.failed) << rec.failure_mode;
     ASSERT_FALSE(rec.truth.empty());
     const OnTape on = follow_truth(t, rec.truth, rec.truth.size());
@@ -79,7 +79,7 @@ TEST(LineTrial, TheShippedLineCourseIsFollowedToItsEndOnTenSeeds) {
     ASSERT_EQ(count_containing(rec.events, "info", "timeout"), 1);
     double end_t = 0;
     for (const auto& e : rec.events)
-      if (e.kind == "info") end_t = e.t_s;
+      if (e.kind == EventKind::info) end_t = e.t_s;
     const OnTape at_stop = follow_truth(
         t, rec.truth,
         static_cast<std::size_t>(std::lower_bound(rec.truth.begin(), rec.truth.end(), end_t,
@@ -94,15 +94,15 @@ TEST(LineTrial, TheShippedLineCourseIsFollowedToItsEndOnTenSeeds) {
 }
 
 TEST(LineTrial, TheEndToEndRunFollowsTheLineToTheObstacle) {
-  const loop::SimWorld w = loop::load_sim_world(default_course_file(), "e2e", sim::default_robot_file());
+  const trial::SimWorld w = trial::load_sim_world(default_course_file(), "e2e", sim::default_robot_file());
   const nav::NavParams p = nav::load_nav_params(nav::default_params_file());
   const Track& t = *w.sim.course.track;
   ASSERT_FALSE(w.sim.course.obstacles.empty());
   const double obstacle_s = t.project(w.sim.course.obstacles.front().center_m);
-  loop::LockstepOptions o;
+  trial::LockstepOptions o;
   o.seed = 1;
   o.max_duration_s = 60.0;
-  const loop::TrialRecord rec = loop::run_lockstep_trial(w, p, o, "e2e");
+  const trial::TrialRecord rec = trial::run_lockstep_trial(w, p, o, "e2e");
   // The line-following part: until the coordinator first leaves LINE_FOLLOW (or the run ends).
   std::size_t until = rec.telemetry.size();
   for (std::size_t i = 0; i < rec.telemetry.size(); ++i)

@@ -118,7 +118,7 @@ TEST(MsgConvert, EventAndCommandRoundTripTheirStrings) {
   EXPECT_EQ(b.console_id, "laptop-1");
   EXPECT_EQ(b.command_seq, 4u);
   EXPECT_EQ(b.event.t_s, 1.25);
-  EXPECT_EQ(b.event.kind, "transition");
+  EXPECT_EQ(b.event.kind, EventKind::transition);
   EXPECT_EQ(b.event.detail, e.event.detail);
   EXPECT_EQ(b.json, e.json);
 

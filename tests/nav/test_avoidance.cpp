@@ -85,6 +85,7 @@ Detour drive_detour(NavParams p, double front, int side, double box_half, double
   av.front_m = front;
   ReacquireState rq;
   bool avoiding = true;
+  bool av_entered = false, rq_entered = false;
   const double dt = 1.0 / 15.0;
   double speed = 0.0;  // the last command's forward speed, as odometry reports it
   for (int i = 0; i < 15 * 40 && !run.found; ++i) {
@@ -107,22 +108,22 @@ Detour drive_detour(NavParams p, double front, int side, double box_half, double
     const double ly = run.y + 0.64 * std::sin(run.yaw);
     m.valid = std::abs(ly) < 0.1 && std::abs(run.yaw) < 0.5;
     m.confidence = m.valid ? 0.9 : 0.0;
-    NavInputs in{i * dt, &r, &m, true};
+    NavInputs in{i * dt, &r, &m, true, dt};
     SportCommand c;
     if (avoiding) {
-      const AvoidanceOutput o = avoidance_step(p.avoidance, p.reacquire, av, in);
+      const BehaviorOutput o = tick_behavior(p, av, in, av_entered);
       c = o.command;
-      if (o.done) {
+      if (o.status == Status::succeeded) {
         avoiding = false;
         rq.planned = true;
         rq.plan = av.plan;
         rq.away_turned_deg = std::max(av.turned_deg, av.plan.tangent_deg);
       }
     } else {
-      const ReacquireOutput o = reacquire_step(p.avoidance, p.reacquire, rq, in, 0.2);
+      const BehaviorOutput o = tick_behavior(p, rq, in, rq_entered);
       c = o.command;
-      run.found = o.found;
-      if (o.failed) break;
+      run.found = o.status == Status::succeeded;
+      if (o.status == Status::failed) break;
     }
     speed = c.vx_mps;
     run.yaw += c.vyaw_rps * dt;
@@ -157,12 +158,13 @@ TEST(Avoidance, TheArcAwayWaitsForTheFrontToClear) {
   AvoidanceState s;
   s.side = -1;
   s.front_m = 0.6;
+  bool entered = false;
   for (int i = 0; i < 10; ++i) {
     r.imu_rpy_rad[2] = static_cast<float>(-0.1 * i);  // turning right, well past the tangent
     NavInputs in{i / 15.0, &r, nullptr, true};
-    const AvoidanceOutput o = avoidance_step(p.avoidance, p.reacquire, s, in);
+    const BehaviorOutput o = tick_behavior(p, s, in, entered);
     if (s.turned_deg < p.avoidance.max_turn_deg - 15.0) {
-      EXPECT_FALSE(o.done) << i;
+      EXPECT_EQ(o.status, Status::running) << i;
       EXPECT_LT(o.command.vyaw_rps, 0.0);  // arcing right
     }
   }
@@ -173,10 +175,13 @@ TEST(Avoidance, TheArcAwayWaitsForTheFrontToClear) {
   s.front_m = 0.6;
   NavInputs first{0.0, &r, nullptr, true};
   r.imu_rpy_rad[2] = 0.0f;
-  avoidance_step(p.avoidance, p.reacquire, s, first);
+  entered = false;
+  tick_behavior(p, s, first, entered);
   r.imu_rpy_rad[2] = -0.8f;  // 46 deg: past the ~40 deg tangent, front clear
-  NavInputs in{0.1, &r, nullptr, true};
-  EXPECT_TRUE(avoidance_step(p.avoidance, p.reacquire, s, in).done);
+  NavInputs in{0.1, &r, nullptr, true, 0.1};
+  const BehaviorOutput done = tick_behavior(p, s, in, entered);
+  EXPECT_EQ(done.status, Status::succeeded);
+  EXPECT_EQ(done.reason, EventReason::front_recovered);
 }
 
 }  // namespace

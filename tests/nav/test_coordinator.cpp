@@ -27,9 +27,12 @@ struct Harness {
     events.insert(events.end(), out.events.begin(), out.events.end());
     t += 1.0 / 15.0;
   }
-  bool saw(const std::string& what) const {
+  // An upper transition, read from the event's typed fields.
+  bool saw(UpperState from, UpperState to, EventReason why) const {
     for (const auto& e : events)
-      if (e.kind == "transition" && e.detail.find(what) != std::string::npos) return true;
+      if (e.kind == EventKind::transition && e.machine == EventMachine::upper &&
+          e.from_state == static_cast<std::uint8_t>(from) && is_transition_to(e, to) && e.reason == why)
+        return true;
     return false;
   }
 };
@@ -56,7 +59,7 @@ TEST(Coordinator, FrontRangeWithAStairNextStartsTheStairTraversal) {
   h.r.range_front_m = 0.7f;
   h.tick();
   EXPECT_EQ(h.s.upper, UpperState::STAIR_TRAVERSAL);
-  EXPECT_TRUE(h.saw("LINE_FOLLOW -> STAIR_TRAVERSAL: front range 0.70 m < 0.90 m: stair encounter"));
+  EXPECT_TRUE(h.saw(UpperState::LINE_FOLLOW, UpperState::STAIR_TRAVERSAL, EventReason::stair_encounter));
 }
 
 TEST(Coordinator, ObstacleInOpenSpaceArcsAwayFromTheNearerSide) {
@@ -72,8 +75,8 @@ TEST(Coordinator, ObstacleInOpenSpaceArcsAwayFromTheNearerSide) {
   h.tick();
   EXPECT_EQ(h.s.upper, UpperState::AVOIDANCE);
   EXPECT_EQ(h.s.avoid_side, -1);  // more clearance on the right
-  EXPECT_TRUE(
-      h.saw("open space (left 0.90 m, right 2.00 m, front 0.50 m at a standstill): arc to the right"));
+  EXPECT_TRUE(h.saw(UpperState::OBSTACLE_DETECTED, UpperState::AVOIDANCE, EventReason::open_space));
+  EXPECT_DOUBLE_EQ(h.s.avoid_front_m, 0.5f);  // planned from the front range at the standstill
 }
 
 TEST(Coordinator, ObstacleDetectedDecidesOnlyAtAStandstill) {
@@ -117,7 +120,8 @@ TEST(Coordinator, CorridorSignatureEntersTheNarrowCorridorManeuver) {
   EXPECT_EQ(h.s.upper, UpperState::LINE_FOLLOW);  // one reading is not yet a signature
   h.tick();
   EXPECT_EQ(h.s.upper, UpperState::NARROW_CORRIDOR);
-  EXPECT_TRUE(h.saw("corridor signature"));
+  EXPECT_TRUE(h.saw(UpperState::LINE_FOLLOW, UpperState::NARROW_CORRIDOR, EventReason::corridor_signature));
+  EXPECT_DOUBLE_EQ(h.s.corridor_enter_t_s, h.t - 1.0 / 15.0);  // entry written once, at the transition
 }
 
 TEST(Coordinator, FrontTriggerInsideACorridorChoosesTheCorridor) {
@@ -139,7 +143,7 @@ TEST(Coordinator, LineEndCompletesTheLineRoute) {
   EXPECT_EQ(h.s.upper, UpperState::EXIT);
   EXPECT_TRUE(h.s.finished);
   EXPECT_FALSE(h.s.failed);
-  EXPECT_TRUE(h.saw("route complete"));
+  EXPECT_TRUE(h.saw(UpperState::LINE_FOLLOW, UpperState::EXIT, EventReason::route_complete));
 }
 
 TEST(Coordinator, LosingTheLineMidRouteFails) {
@@ -149,6 +153,7 @@ TEST(Coordinator, LosingTheLineMidRouteFails) {
   LineMeasurement none;
   for (int i = 0; i < 40 && h.s.upper != UpperState::EXIT; ++i) h.tick(&none);
   EXPECT_TRUE(h.s.failed);
+  EXPECT_EQ(h.s.failure, EventReason::line_lost);
   EXPECT_EQ(h.s.failure_mode, "line lost");
 }
 

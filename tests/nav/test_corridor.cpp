@@ -24,7 +24,9 @@ struct Bench {
   double yaw_rad = 0.0, rate_rps = 0.0;
   double pending_rate = 0.0, pending_at = 0.0;
   std::vector<std::string> transitions;
-  CorridorOutput out;
+  BehaviorOutput out;
+  bool entered = false;
+  double prev_t = 0.0;
   void physics(double dt) {
     const int n = 50;
     for (int i = 0; i < n; ++i) {
@@ -39,10 +41,16 @@ struct Bench {
     r.range_front_m = static_cast<float>(front);
     r.range_left_m = static_cast<float>(left);
     r.range_right_m = static_cast<float>(right);
-    NavInputs in{t, &r, nullptr, fresh};
-    out = corridor_step(p, 0.45, s, in);
+    NavInputs in{t, &r, nullptr, fresh, t - prev_t};
+    prev_t = t;
+    NavParams np;
+    np.corridor = p;
+    np.obstacle.corridor_threshold_m = 0.45;
+    out = tick_behavior(np, s, in, entered);
     for (const auto& e : out.events)
-      if (e.kind == "sub_transition") transitions.push_back(e.detail.substr(0, e.detail.find(':')));
+      if (e.kind == EventKind::sub_transition && e.machine == EventMachine::corridor)
+        transitions.push_back(std::string(to_string(static_cast<CorridorPhase>(e.from_state))) + " -> " +
+                              to_string(static_cast<CorridorPhase>(e.to_state)));
     const double dt = 1.0 / 15.0;
     pending_rate = out.command.kind == SportCommandKind::move ? out.command.vyaw_rps : 0.0;
     pending_at = t + latency_s;

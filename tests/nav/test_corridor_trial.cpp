@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "agent/loop/lockstep.hpp"
-#include "agent/loop/sim_world.hpp"
-#include "agent/loop/trial_options.hpp"
-#include "agent/loop/trial_summary.hpp"
+#include "agent/trial/lockstep.hpp"
+#include "agent/trial/sim_world.hpp"
+#include "agent/trial/trial_options.hpp"
+#include "agent/trial/trial_summary.hpp"
 #include "agent/sim/robot_model.hpp"
 #include "shared/course/course.hpp"
 #include "shared/trace/sub_states.hpp"
@@ -24,12 +24,12 @@ namespace s2d {
 namespace {
 
 struct CorridorRun {
-  loop::TrialRecord record;
-  loop::TrialSummary summary;
+  trial::TrialRecord record;
+  trial::TrialSummary summary;
 };
 
 CorridorRun run_corridor(const std::string& maneuver, std::uint64_t seed) {
-  loop::TrialOptions t;
+  trial::TrialOptions t;
   t.kind = "corridor";
   t.seed = seed;
   t.maneuver = maneuver;
@@ -37,15 +37,15 @@ CorridorRun run_corridor(const std::string& maneuver, std::uint64_t seed) {
   t.robot_file = std::string(S2D_ASSETS_DIR) + "/robot.json";
   if (const char* f = std::getenv("S2D_CORRIDOR_ROBOT")) t.robot_file = f;  // figures with another robot file
   t.base_params_file = std::string(S2D_ASSETS_DIR) + "/params.json";
-  const nav::NavParams params = loop::resolve_params(t);
-  const loop::SimWorld world = loop::load_sim_world(t.course_file, t.kind, t.robot_file);
-  loop::LockstepOptions lo;
+  const nav::NavParams params = trial::resolve_params(t);
+  const trial::SimWorld world = trial::load_sim_world(t.course_file, t.kind, t.robot_file);
+  trial::LockstepOptions lo;
   lo.seed = seed;
-  lo.max_duration_s = loop::default_max_duration_s(t.kind);
-  lo.camera = loop::kind_uses_camera(t.kind);
+  lo.max_duration_s = trial::default_max_duration_s(t.kind);
+  lo.camera = trial::kind_uses_camera(t.kind);
   CorridorRun r;
-  r.record = loop::run_lockstep_trial(world, params, lo, t.kind);
-  r.summary = loop::summarize(r.record);
+  r.record = trial::run_lockstep_trial(world, params, lo, t.kind);
+  r.summary = trial::summarize(r.record);
   return r;
 }
 
@@ -60,7 +60,7 @@ TEST(CorridorTrial, SplitTurnCompletesWithoutWallContact) {
     EXPECT_NEAR(std::abs(r.summary.corridor.turn_deg), 90.0, 5.0);
     EXPECT_LT(r.summary.corridor.exit_heading_error_deg, 5.0);
     const bool yawed = std::any_of(r.record.events.begin(), r.record.events.end(), [](const TrialEvent& e) {
-      return e.kind == "sub_transition" && e.detail.rfind("YAW1 -> PUSH", 0) == 0;
+      return e.kind == EventKind::sub_transition && e.detail.rfind("YAW1 -> PUSH", 0) == 0;
     });
     EXPECT_TRUE(yawed);
   }
@@ -108,7 +108,7 @@ TEST(CorridorTrial, InPlaceBaselineTouchesTheWalls) {
     // The walls are rigid: whatever the outcome, the footprint is never driven into them.
     EXPECT_LT(r.summary.corridor.max_penetration_m, 0.002);
     const bool touched = std::any_of(r.record.events.begin(), r.record.events.end(),
-                                     [](const TrialEvent& e) { return e.kind == "contact_begin"; });
+                                     [](const TrialEvent& e) { return e.kind == EventKind::contact_begin; });
     EXPECT_TRUE(touched);
   }
 }

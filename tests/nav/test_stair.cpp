@@ -12,9 +12,21 @@ namespace {
 
 constexpr std::array<float, 4> kStanding{30, 30, 30, 30};
 
-StairInputs at(double pitch_deg, double odom_x = 0.0) {
-  return {pitch_deg, 0.0, kStanding, odom_x, 0.0};
-}
+// Ticks the machine on its contract as the coordinator does: on_enter on the first tick (dt 0), then
+// step with dt since the previous tick.
+struct StairTicker {
+  bool entered = false;
+  double prev_t = 0.0;
+  BehaviorOutput operator()(const StairParams& p, StairState& s, double pitch_deg, double odom_x, double t) {
+    StairInputs in{t, entered ? t - prev_t : 0.0, pitch_deg, 0.0, kStanding, odom_x, 0.0};
+    prev_t = t;
+    if (!entered) {
+      entered = true;
+      on_enter(p, s, in);
+    }
+    return step(p, s, in);
+  }
+};
 
 // Feeds `pitch(t)` at `rate_hz` for `seconds`, with odometry advancing while a move is commanded.
 struct StairRun {
@@ -22,11 +34,12 @@ struct StairRun {
   StairState s;
   double t = 0.0, x = 0.0;
   std::vector<TrialEvent> events;
-  StairOutput last;
+  BehaviorOutput last;
+  StairTicker tick;
   void feed(double seconds, double rate_hz, const std::function<double(double)>& pitch) {
     const int n = static_cast<int>(seconds * rate_hz);
     for (int i = 0; i < n; ++i) {
-      last = stair_step(p, s, at(pitch(t), x), t);
+      last = tick(p, s, pitch(t), x, t);
       events.insert(events.end(), last.events.begin(), last.events.end());
       if (last.command.kind == SportCommandKind::move) x += last.command.vx_mps / rate_hz;
       t += 1.0 / rate_hz;
@@ -173,7 +186,9 @@ TEST(StairTraversal, FullSequenceFromArrivalToExit) {
   EXPECT_LT(r.last.command.vyaw_rps, 0.0);                       // turning right
   std::vector<std::string> phases;
   for (const auto& e : r.events)
-    if (e.kind == "sub_transition") phases.push_back(e.detail.substr(0, e.detail.find(':')));
+    if (e.kind == EventKind::sub_transition && e.machine == EventMachine::stair)
+      phases.push_back(std::string(to_string(static_cast<StairPhase>(e.from_state))) + " -> " +
+                       to_string(static_cast<StairPhase>(e.to_state)));
   const std::vector<std::string> expected{"UP -> SUMMIT_STOP", "SUMMIT_STOP -> SUMMIT_SHIFT",
                                           "SUMMIT_SHIFT -> SUMMIT_TURN"};
   EXPECT_EQ(phases, expected);
@@ -186,12 +201,13 @@ TEST(StairTraversal, CadencePhasesLastTheNearestWholeNumberOfPeriodsDespiteJitte
   for (const double jitter_s : {0.0, 2e-6, -2e-6, 0.004, -0.004}) {
     StairParams p;
     StairState s;
+    StairTicker tick;
     std::vector<int> burst_iterations, stop_iterations;
     int run = 0;
     bool moving = true;
     for (int i = 0; i < 15 * 12; ++i) {
       const double t = i / 15.0 + ((i % 2 == 0) ? jitter_s : -jitter_s);
-      const StairOutput o = stair_step(p, s, at(-26.0, 0.01 * i), t);  // deep pitch: never arrives
+      const BehaviorOutput o = tick(p, s, -26.0, 0.01 * i, t);  // deep pitch: never arrives
       const bool now_moving = o.command.kind == SportCommandKind::move;
       if (now_moving != moving) {
         (moving ? burst_iterations : stop_iterations).push_back(run);
@@ -253,7 +269,7 @@ TEST(StairTraversal, WatchdogForcesTheTransitionAndIsLogged) {
   EXPECT_EQ(r.s.arrival, ArrivalReason::watchdog);
   EXPECT_NEAR(r.s.arrival_t_s, 18.0, 0.1);
   bool logged = false;
-  for (const auto& e : r.events) logged = logged || e.kind == "watchdog";
+  for (const auto& e : r.events) logged = logged || e.kind == EventKind::watchdog;
   EXPECT_TRUE(logged);
 }
 
@@ -261,9 +277,10 @@ TEST(StairTraversal, StuckGuardRaisesTheClimbVelocity) {
   StairParams p;
   p.cadence = Cadence::continuous;
   StairState s;
-  StairOutput out;
+  StairTicker tick;
+  BehaviorOutput out;
   // Odometry frozen: no displacement while climbing for more than 1.2 s.
-  for (int i = 0; i < 40; ++i) out = stair_step(p, s, at(0.0, 0.0), i / 20.0);
+  for (int i = 0; i < 40; ++i) out = tick(p, s, 0.0, 0.0, i / 20.0);
   EXPECT_TRUE(s.stuck);
   EXPECT_DOUBLE_EQ(out.command.vx_mps, p.stuck_speed_mps);
 }

@@ -2,7 +2,7 @@ s2d_add_test(test_sim SOURCES test_sim_physics.cpp test_sim_sport.cpp test_sim_f
 if(S2D_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(bench_sim bench_sim.cpp)
-  target_link_libraries(bench_sim PRIVATE s2d_loop benchmark::benchmark)
+  target_link_libraries(bench_sim PRIVATE s2d_trial benchmark::benchmark)
   target_compile_definitions(bench_sim PRIVATE S2D_ASSETS_DIR="${S2D_ASSETS_DIR}")
 endif()
 s2d_add_test(test_sim_contact SOURCES test_contact.cpp sim_fixtures.cpp LIBS s2d_sim)

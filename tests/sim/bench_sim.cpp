@@ -3,8 +3,8 @@
 // Run: build/tests/sim/bench_sim   (counters: sim_s_per_wall_s)
 #include <benchmark/benchmark.h>
 
-#include "agent/loop/lockstep.hpp"
-#include "agent/loop/trial_options.hpp"
+#include "agent/trial/lockstep.hpp"
+#include "agent/trial/trial_options.hpp"
 #include "agent/sim/sim.hpp"
 
 namespace {
@@ -31,16 +31,16 @@ BENCHMARK(BM_StairSimulatorNoCamera)->Unit(benchmark::kMillisecond);
 
 // A whole stair trial in lockstep: simulator + coordinator at 15 Hz, no camera.
 void BM_StairTrialLockstep(benchmark::State& st) {
-  const auto w = s2d::loop::load_sim_world(asset("course.json"), "stair", asset("robot.json"));
-  s2d::loop::TrialOptions o;
-  const auto p = s2d::loop::resolve_params(o);
+  const auto w = s2d::trial::load_sim_world(asset("course.json"), "stair", asset("robot.json"));
+  s2d::trial::TrialOptions o;
+  const auto p = s2d::trial::resolve_params(o);
   double simulated = 0.0;
   std::uint64_t seed = 1;
   for (auto _ : st) {
-    s2d::loop::LockstepOptions lo;
+    s2d::trial::LockstepOptions lo;
     lo.seed = seed++;
     lo.camera = false;
-    const auto r = s2d::loop::run_lockstep_trial(w, p, lo, "stair");
+    const auto r = s2d::trial::run_lockstep_trial(w, p, lo, "stair");
     simulated += r.telemetry.back().t_s;
   }
   st.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
@@ -49,18 +49,18 @@ BENCHMARK(BM_StairTrialLockstep)->Unit(benchmark::kMillisecond);
 
 // The full course in lockstep with the camera rendered and the line pipeline run at 15 Hz.
 void BM_FullCourseWithCamera(benchmark::State& st) {
-  const auto w = s2d::loop::load_sim_world(asset("course.json"), "e2e", asset("robot.json"));
-  s2d::loop::TrialOptions o;
+  const auto w = s2d::trial::load_sim_world(asset("course.json"), "e2e", asset("robot.json"));
+  s2d::trial::TrialOptions o;
   o.kind = "e2e";
-  const auto p = s2d::loop::resolve_params(o);
+  const auto p = s2d::trial::resolve_params(o);
   double simulated = 0.0;
   std::int64_t frames = 0;
   std::uint64_t seed = 1;
   for (auto _ : st) {
-    s2d::loop::LockstepOptions lo;
+    s2d::trial::LockstepOptions lo;
     lo.seed = seed++;
     lo.camera = true;
-    const auto r = s2d::loop::run_lockstep_trial(w, p, lo, "e2e");
+    const auto r = s2d::trial::run_lockstep_trial(w, p, lo, "e2e");
     simulated += r.telemetry.back().t_s;
     frames += r.camera_frames;
   }

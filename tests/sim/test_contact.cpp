@@ -21,7 +21,7 @@ SportCommand move3(double vx, double vy, double vyaw) {
 
 bool has_event(const sim::SimState& s, const std::string& kind, const std::string& text = "") {
   return std::any_of(s.events.begin(), s.events.end(), [&](const TrialEvent& e) {
-    return e.kind == kind && e.detail.find(text) != std::string::npos;
+    return to_string(e.kind) == std::string(kind) && e.detail.find(text) != std::string::npos;
   });
 }
 
@@ -69,7 +69,7 @@ TEST(SimContact, YawWedgedBetweenTheWallsOfAStraightLegStallsAndFalls) {
   EXPECT_GT(std::abs(stalled_yaw_deg), 5.0);
   // The fall comes after the stall has lasted jam_time_s, not at the first touch.
   const auto first_touch = std::find_if(s.events.begin(), s.events.end(),
-                                        [](const TrialEvent& e) { return e.kind == "contact_begin"; });
+                                        [](const TrialEvent& e) { return e.kind == EventKind::contact_begin; });
   ASSERT_NE(first_touch, s.events.end());
   EXPECT_GE(fall_t - first_touch->t_s, m.robot.contact.jam_time_s);
 }

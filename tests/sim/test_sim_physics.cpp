@@ -57,7 +57,7 @@ TEST(SimPhysics, WalkingOffTheFarEdgeOfL3PitchesNoseDownPastTwelve) {
 }
 
 bool stumbled(const sim::SimState& s) {
-  return std::any_of(s.events.begin(), s.events.end(), [](const auto& e) { return e.kind == "stumble"; });
+  return std::any_of(s.events.begin(), s.events.end(), [](const auto& e) { return e.kind == EventKind::stumble; });
 }
 
 // Below the stumble speed a blind step down off the top trips the trot only while it brakes (robot.json

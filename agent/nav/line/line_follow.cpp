@@ -10,26 +10,6 @@
 
 namespace s2d {
 
-const char* to_string(LineFollowMode m) {
-  switch (m) {
-    case LineFollowMode::waiting:
-      return "waiting";
-    case LineFollowMode::tracking:
-      return "tracking";
-    case LineFollowMode::extrapolating:
-      return "extrapolating";
-    case LineFollowMode::lost:
-      return "lost";
-    case LineFollowMode::corner_approach:
-      return "corner_approach";
-    case LineFollowMode::corner_turn:
-      return "corner_turn";
-    case LineFollowMode::corner_exit:
-      return "corner_exit";
-  }
-  return "?";
-}
-
 double line_follow_yaw_rate(const LineFollowParams& p, double offset, double offset_rate_ps, double slope) {
   const double w = p.kp_rps * offset + p.kd_rad * offset_rate_ps + p.k_slope_rps * slope;
   return std::clamp(w, -p.max_yaw_rate_rps, p.max_yaw_rate_rps);
@@ -50,8 +30,9 @@ const char* side_name(int side) {
 
 void sub_event(LineFollowOutput& out, double t_s, LineFollowMode from, LineFollowMode to,
                const std::string& why) {
-  out.events.push_back(
-      {t_s, "sub_transition", fmt::format("line {} -> {}: {}", to_string(from), to_string(to), why)});
+  out.events.push_back(sub_transition(t_s, EventMachine::line_follow, static_cast<std::uint8_t>(from),
+                                      static_cast<std::uint8_t>(to),
+                                      fmt::format("line {} -> {}: {}", to_string(from), to_string(to), why)));
 }
 
 void enter(LineFollowState& s, LineFollowMode next, double t_s, LineFollowOutput& out,
@@ -67,9 +48,10 @@ void end_dropout(LineFollowState& s, double t_s, LineFollowOutput& out) {
   s.last_recovery_latency_s = latency;
   s.max_recovery_latency_s = std::max(s.max_recovery_latency_s, latency);
   out.events.push_back(
-      {t_s, "line_recovered",
+      {t_s, EventKind::line_recovered,
        fmt::format("line re-acquired after {:.3f} s (recovery latency; lost at t={:.3f} s{})", latency,
-                   s.lost_since_t_s, s.mode == LineFollowMode::lost ? ", after the timeout" : "")});
+                   s.lost_since_t_s, s.mode == LineFollowMode::lost ? ", after the timeout" : ""),
+       EventMachine::line_follow, 0, 0, EventReason::none, latency});
   s.current_dropout_s = 0.0;
 }
 
@@ -101,10 +83,11 @@ void on_valid_frame(const LineFollowParams& p, LineFollowState& s, const LineMea
   // A line seen running on well past where the corner was expected: that corner was another tape.
   if (s.corner_side != 0 && !m.corner && m.stem_far_m > s.corner_at_m - s.travelled_m + p.corner_match_m) {
     out.events.push_back(
-        {t_s, "sub_transition",
-         fmt::format("line corner cancelled: the line runs on to {:.2f} m ahead, past the corner "
-                     "expected {:.2f} m ahead",
-                     m.stem_far_m, s.corner_at_m - s.travelled_m)});
+        sub_transition(t_s, EventMachine::line_follow, static_cast<std::uint8_t>(s.mode),
+                       static_cast<std::uint8_t>(s.mode),
+                       fmt::format("line corner cancelled: the line runs on to {:.2f} m ahead, past the corner "
+                                   "expected {:.2f} m ahead",
+                                   m.stem_far_m, s.corner_at_m - s.travelled_m)));
     s.corner_side = 0;
   }
 }
@@ -115,7 +98,7 @@ void start_dropout(const LineFollowParams& p, LineFollowState& s, const std::str
   s.lost_since_t_s = t_s;
   ++s.lost_line_events;
   out.events.push_back(
-      {t_s, "lost_line",
+      {t_s, EventKind::lost_line,
        fmt::format("no line in frame ({}); extrapolating the last line (offset {:+.3f}, slope "
                    "{:+.3f}, seen at t={:.3f} s) for up to {:.2f} s",
                    why, s.last_offset, s.last_slope, s.last_valid_t_s, p.lost_line_timeout_s)});
@@ -136,9 +119,11 @@ void note_corner(const LineFollowParams& p, LineFollowState& s, const LineMeasur
     s.corner_side = m.corner_side;
     s.corner_at_m = at;
     s.corner_seen_t_s = t_s;
-    out.events.push_back({t_s, "sub_transition",
-                          fmt::format("line corner ahead: the tape turns {} {:.2f} m ahead",
-                                      side_name(m.corner_side), m.corner_ahead_m)});
+    // Not a mode change (from == to): the follower now expects a corner.
+    out.events.push_back(sub_transition(t_s, EventMachine::line_follow, static_cast<std::uint8_t>(s.mode),
+                                        static_cast<std::uint8_t>(s.mode),
+                                        fmt::format("line corner ahead: the tape turns {} {:.2f} m ahead",
+                                                    side_name(m.corner_side), m.corner_ahead_m)));
   } else if (m.corner_side == s.corner_side && std::abs(at - s.corner_at_m) < p.corner_match_m) {
     s.corner_at_m = at;
   }
@@ -225,11 +210,11 @@ LineFollowOutput line_follow_step(const LineFollowParams& p, LineFollowState& s,
 
   if (s.corner_side != 0 && t_s - s.corner_seen_t_s > p.corner_timeout_s && s.mode != LineFollowMode::lost) {
     // The corner never came: the line is lost (and reported as a loss, so a later recovery pairs with it).
-    out.events.push_back({t_s, "lost_line",
+    out.events.push_back({t_s, EventKind::lost_line,
                           fmt::format("the corner seen at t={:.3f} s was not reached within {:.2f} s",
                                       s.corner_seen_t_s, p.corner_timeout_s)});
     out.events.push_back(
-        {t_s, "info",
+        {t_s, EventKind::info,
          fmt::format("line follower timeout: corner seen at t={:.3f} s not taken within {:.2f} s; stopped",
                      s.corner_seen_t_s, p.corner_timeout_s)});
     ++s.lost_line_events;
@@ -281,7 +266,7 @@ LineFollowOutput line_follow_step(const LineFollowParams& p, LineFollowState& s,
           s.mode = LineFollowMode::lost;
           ++s.timeouts;
           out.events.push_back(
-              {t_s, "info",
+              {t_s, EventKind::info,
                fmt::format("line follower timeout: no line for {:.3f} s (> {:.2f} s); stopped",
                            s.current_dropout_s, p.lost_line_timeout_s)});
         }
@@ -302,6 +287,31 @@ LineFollowOutput line_follow_step(const LineFollowParams& p, LineFollowState& s,
   out.mode = s.mode;
   out.vx_mps = s.cmd_vx_mps;
   out.vyaw_rps = s.cmd_vyaw_rps;
+  return out;
+}
+
+std::vector<TrialEvent> on_enter(const LineFollowParams&, LineFollowState& s, const LineFollowInputs& in) {
+  s.has_prev_step = true;
+  s.prev_step_t_s = in.t_s;
+  s.prev_odom_x_m = in.motion.odom_x_m;
+  s.prev_odom_y_m = in.motion.odom_y_m;
+  return {};
+}
+
+nav::BehaviorOutput step(const LineFollowParams& p, LineFollowState& s, const LineFollowInputs& in) {
+  LineFollowOutput lf = line_follow_step(p, s, in.line, in.motion, in.t_s);
+  nav::BehaviorOutput out;
+  out.events = std::move(lf.events);
+  out.command = {SportCommandKind::move, lf.vx_mps, 0.0, lf.vyaw_rps};
+  if (lf.mode == LineFollowMode::waiting || lf.mode == LineFollowMode::lost)
+    out.command = {SportCommandKind::stop_move, 0, 0, 0};
+  if (lf.mode == LineFollowMode::lost) {
+    out.status = nav::Status::failed;
+    out.reason = EventReason::line_lost;
+  }
+  s.used_offset = lf.offset;
+  s.used_slope = lf.slope;
+  s.used_fresh = lf.fresh;
   return out;
 }
 

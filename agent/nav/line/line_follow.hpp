@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "agent/nav/behavior.hpp"
 #include "agent/nav/line/line_detect.hpp"
 #include "shared/core/json_reader.hpp"
 #include "shared/trace/trace.hpp"
@@ -67,7 +68,9 @@ enum class LineFollowMode : std::uint8_t {
   corner_turn = 5,      // turning onto the new leg, closed on the IMU yaw
   corner_exit = 6,      // turn done, waiting for the first frame on the new leg
 };
-const char* to_string(LineFollowMode m);
+inline constexpr NameTable<LineFollowMode, 7> kLineFollowModeNames{
+    {"waiting", "tracking", "extrapolating", "lost", "corner_approach", "corner_turn", "corner_exit"}};
+inline const char* to_string(LineFollowMode m) { return kLineFollowModeNames.name(m); }
 
 // The robot's own motion, as its sensors report it.
 struct LineFollowMotion {
@@ -107,6 +110,10 @@ struct LineFollowState {
   double corner_seen_t_s = 0.0;      // when it was first seen, s (timeout)
   double turn_target_yaw_rad = 0.0;  // IMU yaw the turn closes on, rad
   int corners_taken = 0;             // turns completed
+  // What the last step steered on (telemetry).
+  double used_offset = 0.0;  // normalised offset, measured or extrapolated
+  double used_slope = 0.0;   // image slope
+  bool used_fresh = false;   // from a new valid frame
 };
 
 struct LineFollowOutput {
@@ -123,6 +130,20 @@ struct LineFollowOutput {
 // result, or null if no frame arrived since the last step.
 LineFollowOutput line_follow_step(const LineFollowParams& params, LineFollowState& state,
                                   const LineMeasurement* fresh, const LineFollowMotion& motion, double t_s);
+
+// The line follower on the sub-controller contract (agent/nav/behavior.hpp).
+struct LineFollowInputs {
+  double t_s = 0.0;                       // loop time, s
+  double dt_s = 0.0;                      // since the previous step (0 on entry), s
+  const LineMeasurement* line = nullptr;  // fresh camera result, or null
+  LineFollowMotion motion;
+};
+// Starts from the robot's current odometry (distance walked counts from here).
+std::vector<TrialEvent> on_enter(const LineFollowParams& p, LineFollowState& s, const LineFollowInputs& in);
+// line_follow_step's command as a Move (StopMove while waiting for the line or after losing it);
+// failed once the line is lost (reason line_lost); it never succeeds by itself: the route decides
+// where a line ends.
+nav::BehaviorOutput step(const LineFollowParams& p, LineFollowState& s, const LineFollowInputs& in);
 
 // The control law alone, saturated at max_yaw_rate_rps.
 double line_follow_yaw_rate(const LineFollowParams& params, double offset, double offset_rate_ps,

@@ -1,6 +1,7 @@
 #include "agent/robot/sim/sim_backend.hpp"
 
 #include "agent/robot/clock.hpp"
+#include "agent/robot/pacer.hpp"
 #include "agent/sim/camera/render_camera.hpp"
 #include "agent/sim/robot_model.hpp"
 
@@ -20,9 +21,9 @@ SimBackend::~SimBackend() {
   stop_threads();
 }
 
-const loop::SimWorld& SimBackend::world_for(const std::string& kind) {
+const trial::SimWorld& SimBackend::world_for(const std::string& kind) {
   auto& w = worlds_[kind];
-  if (!w) w = std::make_unique<loop::SimWorld>(loop::load_sim_world(o_.course_file, kind, o_.robot_file));
+  if (!w) w = std::make_unique<trial::SimWorld>(trial::load_sim_world(o_.course_file, kind, o_.robot_file));
   return *w;
 }
 
@@ -80,14 +81,13 @@ void SimBackend::stop_threads() {
 
 void SimBackend::step_thread() {
   using namespace std::chrono;
-  const auto step_real = duration_cast<SteadyClock::duration>(duration<double>(sim::kStep_s / o_.time_scale));
-  auto next = SteadyClock::now();
+  Pacer pacer(duration_cast<SteadyClock::duration>(duration<double>(sim::kStep_s / o_.time_scale)), kSimResyncAfter,
+              SteadyClock::now());
   double last_low = -1, last_sport = -1, last_range = -1;
   const bool camera = has_camera();
   const double frame_period = camera ? world_->camera.frame_period_s() : 0.0;
   while (running_) {
-    next += step_real;
-    std::this_thread::sleep_until(next);
+    pacer.wait();  // behind by more than kSimResyncAfter (overloaded): re-based, not stepped in a burst
     RobotSensors sensors;
     bool frame_due = false;
     BodyPose pose;
@@ -130,8 +130,6 @@ void SimBackend::step_thread() {
       }
       frame_cv_.notify_one();
     }
-    // Fell far behind (machine overloaded): resynchronise instead of stepping in a burst.
-    if (SteadyClock::now() - next > milliseconds(200)) next = SteadyClock::now();
   }
 }
 

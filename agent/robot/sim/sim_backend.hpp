@@ -9,7 +9,7 @@
 #include <mutex>
 #include <thread>
 
-#include "agent/loop/sim_world.hpp"
+#include "agent/trial/sim_world.hpp"
 #include "agent/robot/robot_backend.hpp"
 #include "agent/robot/sensor_intake.hpp"
 #include "agent/sim/camera/camera_geometry.hpp"
@@ -43,11 +43,11 @@ class SimBackend final : public RobotBackend {
   void stop_threads();
   void step_thread();
   void render_thread();
-  const loop::SimWorld& world_for(const std::string& kind);
+  const trial::SimWorld& world_for(const std::string& kind);
 
   SimBackendOptions o_;
-  std::map<std::string, std::unique_ptr<loop::SimWorld>> worlds_;
-  const loop::SimWorld* world_ = nullptr;
+  std::map<std::string, std::unique_ptr<trial::SimWorld>> worlds_;
+  const trial::SimWorld* world_ = nullptr;
   std::uint64_t seed_ = 0;
   std::pair<int, int> camera_rows_{0, 0};
 

@@ -9,14 +9,14 @@ LineMetrics line_metrics(const std::vector<TelemetrySample>& tel, const std::vec
   LineMetrics m;
   double last_loss_t = -1.0, exit_t = -1.0;
   for (const auto& e : events) {
-    if (e.kind == "lost_line") {
+    if (e.kind == EventKind::lost_line) {
       ++m.lost_line_events;
       last_loss_t = e.t_s;
-    } else if (e.kind == "line_recovered") {
+    } else if (e.kind == EventKind::line_recovered) {
       ++m.recoveries;
       if (last_loss_t >= 0) m.max_recovery_s = std::max(m.max_recovery_s, e.t_s - last_loss_t);
       last_loss_t = -1.0;
-    } else if (e.kind == "transition" && e.detail.find("-> EXIT") != std::string::npos && exit_t < 0) {
+    } else if (is_transition_to(e, UpperState::EXIT) && exit_t < 0) {
       exit_t = e.t_s;
     }
   }

@@ -14,7 +14,7 @@ struct LineMetrics {
   double traversal_time_s = 0.0;  // first forward command -> the final loss of the line at its end (or EXIT)
 };
 
-// Reads the line follower's lost_line / line_recovered events ("... after X s").
+// Reads the events' typed fields: lost_line / line_recovered kinds and the upper transition to EXIT.
 LineMetrics line_metrics(const std::vector<TelemetrySample>& telemetry, const std::vector<TrialEvent>& events);
 
 struct EndToEndMetrics {

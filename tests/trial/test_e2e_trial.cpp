@@ -6,31 +6,31 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "agent/loop/lockstep.hpp"
-#include "agent/loop/sim_world.hpp"
-#include "agent/loop/trial_summary.hpp"
+#include "agent/trial/lockstep.hpp"
+#include "agent/trial/sim_world.hpp"
+#include "agent/trial/trial_summary.hpp"
 #include "shared/course/course.hpp"
 
 namespace s2d {
 namespace {
 
-bool has(const loop::TrialRecord& r, const std::string& kind, const std::string& text) {
+bool has(const trial::TrialRecord& r, const std::string& kind, const std::string& text) {
   for (const auto& e : r.events)
-    if (e.kind == kind && e.detail.find(text) != std::string::npos) return true;
+    if (to_string(e.kind) == std::string(kind) && e.detail.find(text) != std::string::npos) return true;
   return false;
 }
 
 TEST(EndToEnd, TheFullRouteAvoidsTheObstacleAndCompletes) {
-  const loop::SimWorld w = loop::load_sim_world(default_course_file(), "e2e", sim::default_robot_file());
+  const trial::SimWorld w = trial::load_sim_world(default_course_file(), "e2e", sim::default_robot_file());
   const nav::NavParams p = nav::load_nav_params(nav::default_params_file());
   ASSERT_EQ(w.sim.course.obstacles.size(), 1u);
   const Box& box = w.sim.course.obstacles.front();
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     SCOPED_TRACE(seed);
-    loop::LockstepOptions o;
+    trial::LockstepOptions o;
     o.seed = seed;
     o.max_duration_s = 150.0;
-    const loop::TrialRecord rec = loop::run_lockstep_trial(w, p, o, "e2e");
+    const trial::TrialRecord rec = trial::run_lockstep_trial(w, p, o, "e2e");
     EXPECT_TRUE(rec.finished && !rec.failed) << rec.failure_mode;
     EXPECT_TRUE(has(rec, "transition", "LINE_FOLLOW -> OBSTACLE_DETECTED"));
     EXPECT_TRUE(has(rec, "transition", "OBSTACLE_DETECTED -> AVOIDANCE"));
@@ -40,7 +40,7 @@ TEST(EndToEnd, TheFullRouteAvoidsTheObstacleAndCompletes) {
     // The line was taken up again beyond the box (truth), before the corridor.
     double back_on_line_x = -1;
     for (const auto& e : rec.events)
-      if (e.kind == "transition" && e.detail.rfind("LINE_REACQUIRE -> LINE_FOLLOW", 0) == 0) {
+      if (e.kind == EventKind::transition && e.detail.rfind("LINE_REACQUIRE -> LINE_FOLLOW", 0) == 0) {
         for (const auto& g : rec.truth)
           if (g.t_s >= e.t_s) {
             back_on_line_x = g.x_m;
@@ -50,7 +50,7 @@ TEST(EndToEnd, TheFullRouteAvoidsTheObstacleAndCompletes) {
         break;
       }
     EXPECT_GT(back_on_line_x, box.center_m.x + box.size_x_m / 2);
-    const nlohmann::json j = loop::to_json(loop::summarize(rec));
+    const nlohmann::json j = trial::to_json(trial::summarize(rec));
     for (const char* k : {"trial",
                           "seed",
                           "success",

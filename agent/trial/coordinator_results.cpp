@@ -1,4 +1,4 @@
-#include "agent/loop/coordinator_results.hpp"
+#include "agent/trial/coordinator_results.hpp"
 
 #include <fmt/format.h>
 
@@ -7,7 +7,7 @@
 
 #include "shared/math/vec2.hpp"
 
-namespace s2d::loop {
+namespace s2d::trial {
 
 void record_coordinator_results(const nav::CoordinatorState& cs, const nav::NavParams& p, TrialRecord& r) {
   r.transitions = cs.transitions;
@@ -42,14 +42,16 @@ void judge_line_end(const Course& course, Vec2 at, TrialRecord& r) {
   if (!reached && r.finished) {
     r.finished = false;
     r.failed = true;
-    r.failure_mode = "line lost before the track's end";
+    r.failure = EventReason::line_end_short;
+    r.failure_mode = failure_mode_text(r.failure);
     // In time order (the record's events are sorted).
     const auto pos = std::upper_bound(r.events.begin(), r.events.end(), r.duration_s,
                                       [](double t, const TrialEvent& e) { return t < e.t_s; });
     r.events.insert(
-        pos, {r.duration_s, "aborted",
+        pos, {r.duration_s, EventKind::aborted,
               fmt::format("route ended {:.2f} m along the tape ({:.2f} m off it), {:.2f} m short of its end",
-                          s, off_m, t.end_m - s)});
+                          s, off_m, t.end_m - s),
+              EventMachine::none, 0, 0, EventReason::line_end_short, t.end_m - s});
   }
 }
 
@@ -84,4 +86,4 @@ TelemetrySample telemetry_sample(double t, const nav::CoordinatorState& cs, cons
   return ts;
 }
 
-}  // namespace s2d::loop
+}  // namespace s2d::trial

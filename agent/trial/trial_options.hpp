@@ -6,10 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "agent/loop/lockstep.hpp"
+#include "agent/trial/lockstep.hpp"
 #include "agent/nav/nav_params.hpp"
+#include "shared/trace/trial_kind.hpp"
 
-namespace s2d::loop {
+namespace s2d::trial {
 
 struct TrialOptions {
   std::string kind = "stair";                  // e2e | line | corridor | stair (= the course name)
@@ -30,8 +31,14 @@ struct TrialOptions {
 nav::NavParams resolve_params(const TrialOptions& o);
 // The trial's full configuration as a JSON object (recorded with the trial).
 std::string options_json(const TrialOptions& o);
+// The kind named (ConfigError listing the kinds otherwise).
+TrialKind trial_kind(const std::string& name);
+double default_max_duration_s(TrialKind kind);
+bool kind_uses_camera(TrialKind kind);
+// The same for a kind's name (as the CLI, the store and DDS spell it); an unknown name gets the
+// defaults of a line trial (resolve_params rejects it).
 double default_max_duration_s(const std::string& kind);
 bool kind_uses_camera(const std::string& kind);
 const std::vector<std::string>& trial_kinds();
 
-}  // namespace s2d::loop
+}  // namespace s2d::trial

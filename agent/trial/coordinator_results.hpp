@@ -2,11 +2,11 @@
 // figures and the stair machine's arrival (rule, peak count, watchdog), taken from the state itself
 // rather than read back out of event text. Shared by the lockstep driver and any real-time loop.
 #pragma once
-#include "agent/loop/trial_record.hpp"
+#include "agent/trial/trial_record.hpp"
 #include "agent/nav/coordinator.hpp"
 #include "agent/nav/nav_params.hpp"
 
-namespace s2d::loop {
+namespace s2d::trial {
 
 void record_coordinator_results(const nav::CoordinatorState& cs, const nav::NavParams& p, TrialRecord& r);
 
@@ -24,4 +24,4 @@ void judge_line_end(const Course& course, Vec2 at, TrialRecord& r);
 constexpr double line_end_reach_m = 0.5;  // the camera sees the floor from ~0.48 m ahead of the body:
                                           // the tape's end leaves the view that far before the body
 
-}  // namespace s2d::loop
+}  // namespace s2d::trial

@@ -3,10 +3,10 @@
 #pragma once
 #include <ostream>
 
-#include "agent/loop/trial_record.hpp"
+#include "agent/trial/trial_record.hpp"
 
-namespace s2d::loop {
+namespace s2d::trial {
 
 void write_trial_trace_csv(std::ostream& out, const TrialRecord& r);
 
-}  // namespace s2d::loop
+}  // namespace s2d::trial

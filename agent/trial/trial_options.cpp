@@ -1,23 +1,27 @@
-#include "agent/loop/trial_options.hpp"
+#include "agent/trial/trial_options.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "shared/core/error.hpp"
 
-namespace s2d::loop {
+namespace s2d::trial {
 
 const std::vector<std::string>& trial_kinds() {
-  static const std::vector<std::string> k{"e2e", "line", "corridor", "stair"};
+  static const std::vector<std::string> k(kTrialKindNames.names().begin(), kTrialKindNames.names().end());
   return k;
 }
 
+TrialKind trial_kind(const std::string& name) {
+  if (const auto k = parse_trial_kind(name)) return *k;
+  throw ConfigError(fmt::format("trial kind '{}' is not one of: {}", name, fmt::join(trial_kinds(), ", ")));
+}
+
 nav::NavParams resolve_params(const TrialOptions& o) {
-  const auto& kinds = trial_kinds();
-  if (std::find(kinds.begin(), kinds.end(), o.kind) == kinds.end())
-    throw ConfigError(fmt::format("trial kind '{}' is not one of: e2e, line, corridor, stair", o.kind));
+  trial_kind(o.kind);  // validated
   std::vector<std::string> settings;
   if (o.cadence) settings.push_back("stair.cadence=\"" + *o.cadence + "\"");
   if (o.rate_hz) settings.push_back(fmt::format("loop.rate_hz={}", *o.rate_hz));
@@ -45,12 +49,21 @@ std::string options_json(const TrialOptions& o) {
   return j.dump();
 }
 
-double default_max_duration_s(const std::string& kind) {
-  if (kind == "e2e") return 240.0;
-  if (kind == "stair") return 90.0;
+double default_max_duration_s(TrialKind kind) {
+  switch (kind) {
+    case TrialKind::e2e: return 240.0;
+    case TrialKind::stair: return 90.0;
+    case TrialKind::line:
+    case TrialKind::corridor: return 120.0;
+  }
   return 120.0;
 }
+double default_max_duration_s(const std::string& kind) {
+  const auto k = parse_trial_kind(kind);
+  return k ? default_max_duration_s(*k) : 120.0;
+}
 
-bool kind_uses_camera(const std::string& kind) { return kind != "stair"; }
+bool kind_uses_camera(TrialKind kind) { return kind != TrialKind::stair; }
+bool kind_uses_camera(const std::string& kind) { return kind != to_string(TrialKind::stair); }
 
-}  // namespace s2d::loop
+}  // namespace s2d::trial

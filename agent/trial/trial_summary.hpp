@@ -5,12 +5,12 @@
 #include <optional>
 #include <string>
 
-#include "agent/loop/trial_record.hpp"
+#include "agent/trial/trial_record.hpp"
 #include "shared/analysis/labels/corridor_metrics.hpp"
 #include "shared/analysis/labels/line_metrics.hpp"
 #include "shared/analysis/labels/stair_labels.hpp"
 
-namespace s2d::loop {
+namespace s2d::trial {
 
 struct TrialSummary {
   std::string trial;
@@ -35,4 +35,4 @@ TrialSummary summarize(const TrialRecord& r);
 // The `s2d run --json` object.
 nlohmann::json to_json(const TrialSummary& s);
 
-}  // namespace s2d::loop
+}  // namespace s2d::trial

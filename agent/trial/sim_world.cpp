@@ -1,10 +1,10 @@
-#include "agent/loop/sim_world.hpp"
+#include "agent/trial/sim_world.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include "shared/core/json_reader.hpp"
 
-namespace s2d::loop {
+namespace s2d::trial {
 
 SimWorld load_sim_world(const std::string& course_file, const std::string& course_name, const std::string& robot_file) {
   SimWorld w;
@@ -15,4 +15,4 @@ SimWorld load_sim_world(const std::string& course_file, const std::string& cours
   return w;
 }
 
-}  // namespace s2d::loop
+}  // namespace s2d::trial

@@ -1,8 +1,10 @@
-#include "agent/loop/trial_summary.hpp"
+#include "agent/trial/trial_summary.hpp"
 
 #include <nlohmann/json.hpp>
 
-namespace s2d::loop {
+#include "shared/trace/trial_kind.hpp"
+
+namespace s2d::trial {
 
 TrialSummary summarize(const TrialRecord& r) {
   TrialSummary s;
@@ -18,7 +20,8 @@ TrialSummary summarize(const TrialRecord& r) {
   s.peak_events_at_arrival = r.peak_events_at_arrival;
   s.watchdog = r.watchdog;
   // A stair trial succeeds only on a safe arrival.
-  if (r.kind == "stair" && s.success && s.truth_outcome && *s.truth_outcome != "safe") {
+  const auto kind = parse_trial_kind(r.kind);
+  if (kind == TrialKind::stair && s.success && s.truth_outcome && *s.truth_outcome != "safe") {
     s.success = false;
     s.failure_mode = *s.truth_outcome;
   }
@@ -36,7 +39,9 @@ nlohmann::json to_json(const TrialSummary& s) {
   j["duration_s"] = s.duration_s;
   j["transitions"] = s.transitions;
   j["failure_mode"] = s.failure_mode.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.failure_mode);
-  if (s.trial == "stair" || s.trial == "e2e") {
+  const auto kind = parse_trial_kind(s.trial);
+  auto is = [&](TrialKind k) { return kind == k; };
+  if (is(TrialKind::stair) || is(TrialKind::e2e)) {
     j["truth_outcome"] = s.truth_outcome ? nlohmann::json(*s.truth_outcome) : nlohmann::json(nullptr);
     j["arrival_t_s"] = s.stair.arrival_t_s >= 0
                            ? nlohmann::json(s.stair.arrival_t_s - s.stair.stair_start_t_s)
@@ -50,7 +55,7 @@ nlohmann::json to_json(const TrialSummary& s) {
     j["overshoot_trace"] = s.stair.overshoot;
     j["overshoot_pitch_only"] = s.stair.overshoot_pitch_only;
   }
-  if (s.trial == "corridor" || s.trial == "e2e") {
+  if (is(TrialKind::corridor) || is(TrialKind::e2e)) {
     j["wall_contact"] = s.corridor.wall_contact;
     j["max_penetration_m"] = s.corridor.max_penetration_m;
     j["min_lateral_range_m"] = s.corridor.min_lateral_range_m;
@@ -58,7 +63,7 @@ nlohmann::json to_json(const TrialSummary& s) {
     j["peak_heading_deviation_deg"] = s.corridor.peak_heading_deviation_deg;
     j["corridor_time_s"] = s.corridor.corridor_time_s;
   }
-  if (s.trial == "line" || s.trial == "e2e") {
+  if (is(TrialKind::line) || is(TrialKind::e2e)) {
     j["lost_line_events"] = s.line.lost_line_events;
     j["max_recovery_s"] = s.line.max_recovery_s;
     j["traversal_time_s"] = s.line.traversal_time_s;
@@ -66,4 +71,4 @@ nlohmann::json to_json(const TrialSummary& s) {
   return j;
 }
 
-}  // namespace s2d::loop
+}  // namespace s2d::trial

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "agent/loop/coordinator_results.hpp"
-#include "agent/loop/lockstep.hpp"
-#include "agent/loop/sim_world.hpp"
-#include "agent/loop/trial_summary.hpp"
+#include "agent/trial/coordinator_results.hpp"
+#include "agent/trial/lockstep.hpp"
+#include "agent/trial/sim_world.hpp"
+#include "agent/trial/trial_summary.hpp"
 #include "shared/course/course.hpp"
 
 namespace s2d {
@@ -20,17 +20,17 @@ TEST(TrialSummary, ArrivalRuleAndPeakCountComeFromTheStairState) {
   nav::CoordinatorState cs;
   cs.stair.arrival = nav::ArrivalReason::absolute;
   cs.stair.peak_events_at_arrival = 3;
-  loop::TrialRecord r;
+  trial::TrialRecord r;
   r.kind = "stair";
-  r.events.push_back({1.0, "arrival", "rule relative: peak events 7"});  // text is not read any more
-  loop::record_coordinator_results(cs, nav::NavParams{}, r);
-  const loop::TrialSummary s = loop::summarize(r);
+  r.events.push_back({1.0, EventKind::arrival, "rule relative: peak events 7"});  // text is not read any more
+  trial::record_coordinator_results(cs, nav::NavParams{}, r);
+  const trial::TrialSummary s = trial::summarize(r);
   EXPECT_EQ(s.arrival_rule, "absolute");
   EXPECT_EQ(s.peak_events_at_arrival, 3);
   EXPECT_FALSE(s.watchdog);
   cs.stair.arrival = nav::ArrivalReason::watchdog;
-  loop::record_coordinator_results(cs, nav::NavParams{}, r);
-  const nlohmann::json j = loop::to_json(loop::summarize(r));
+  trial::record_coordinator_results(cs, nav::NavParams{}, r);
+  const nlohmann::json j = trial::to_json(trial::summarize(r));
   EXPECT_EQ(j["arrival_rule"], "watchdog");
   EXPECT_EQ(j["watchdog"], true);
 }
@@ -38,19 +38,19 @@ TEST(TrialSummary, ArrivalRuleAndPeakCountComeFromTheStairState) {
 TEST(TrialSummary, ALineRouteEndingShortOfTheTrackEndFails) {
   const Course c = load_course(default_course_file(), "line");
   ASSERT_TRUE(c.track);
-  loop::TrialRecord r;
+  trial::TrialRecord r;
   r.kind = "line";
   r.finished = true;
   r.duration_s = 10.0;
-  loop::judge_line_end(c, c.track->point_at(c.track->end_m - 2.0), r);
+  trial::judge_line_end(c, c.track->point_at(c.track->end_m - 2.0), r);
   EXPECT_FALSE(r.finished);
   EXPECT_TRUE(r.failed);
   EXPECT_EQ(r.failure_mode, "line lost before the track's end");
-  EXPECT_LT(r.line_end_progress_m, -loop::line_end_reach_m);
-  loop::TrialRecord ok;
+  EXPECT_LT(r.line_end_progress_m, -trial::line_end_reach_m);
+  trial::TrialRecord ok;
   ok.kind = "line";
   ok.finished = true;
-  loop::judge_line_end(c, c.track->point_at(c.track->end_m - 0.1), ok);
+  trial::judge_line_end(c, c.track->point_at(c.track->end_m - 0.1), ok);
   EXPECT_TRUE(ok.finished);
   EXPECT_FALSE(ok.failed);
 }
@@ -58,14 +58,14 @@ TEST(TrialSummary, ALineRouteEndingShortOfTheTrackEndFails) {
 TEST(TrialSummary, ALineLostEarlyInTheSimulatorIsNoSuccess) {
   // A corner timeout shorter than the first corner takes: the follower stops at the first corner and
   // the coordinator ends the line route there; the track's end was never reached.
-  const loop::SimWorld w = loop::load_sim_world(default_course_file(), "line", sim::default_robot_file());
+  const trial::SimWorld w = trial::load_sim_world(default_course_file(), "line", sim::default_robot_file());
   nav::NavParams p =
       nav::load_nav_params(nav::default_params_file(), {}, {"line_follow.corner_timeout_s=0.5"});
-  loop::LockstepOptions o;
+  trial::LockstepOptions o;
   o.seed = 1;
   o.max_duration_s = 20.0;
-  const loop::TrialRecord rec = loop::run_lockstep_trial(w, p, o, "line");
-  const loop::TrialSummary s = loop::summarize(rec);
+  const trial::TrialRecord rec = trial::run_lockstep_trial(w, p, o, "line");
+  const trial::TrialSummary s = trial::summarize(rec);
   EXPECT_FALSE(s.success);
   EXPECT_EQ(s.failure_mode, "line lost before the track's end");
   EXPECT_TRUE(rec.failed);
@@ -84,11 +84,11 @@ TEST(TrialSummary, RunJsonCarriesTheKeysOfEveryKind) {
   const nav::NavParams p = nav::load_nav_params(nav::default_params_file());
   for (const std::string kind : {"stair", "corridor", "line"}) {
     SCOPED_TRACE(kind);
-    const loop::SimWorld w = loop::load_sim_world(default_course_file(), kind, sim::default_robot_file());
-    loop::LockstepOptions o;
+    const trial::SimWorld w = trial::load_sim_world(default_course_file(), kind, sim::default_robot_file());
+    trial::LockstepOptions o;
     o.seed = 2;
     o.max_duration_s = 40.0;
-    const nlohmann::json j = loop::to_json(loop::summarize(loop::run_lockstep_trial(w, p, o, kind)));
+    const nlohmann::json j = trial::to_json(trial::summarize(trial::run_lockstep_trial(w, p, o, kind)));
     std::vector<std::string> want = common;
     const auto& extra = kind == "stair" ? stair : kind == "corridor" ? corridor : line;
     want.insert(want.end(), extra.begin(), extra.end());

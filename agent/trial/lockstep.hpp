@@ -6,11 +6,11 @@
 #pragma once
 #include <cstdint>
 
-#include "agent/loop/sim_world.hpp"
-#include "agent/loop/trial_record.hpp"
+#include "agent/trial/sim_world.hpp"
+#include "agent/trial/trial_record.hpp"
 #include "agent/nav/nav_params.hpp"
 
-namespace s2d::loop {
+namespace s2d::trial {
 
 struct LockstepOptions {
   std::uint64_t seed = 1;
@@ -25,4 +25,4 @@ struct LockstepOptions {
 TrialRecord run_lockstep_trial(const SimWorld& world, const nav::NavParams& params, const LockstepOptions& options,
                                const std::string& kind);
 
-}  // namespace s2d::loop
+}  // namespace s2d::trial

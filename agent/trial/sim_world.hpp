@@ -8,7 +8,7 @@
 #include "agent/sim/camera/floor_texture.hpp"
 #include "agent/sim/sim.hpp"
 
-namespace s2d::loop {
+namespace s2d::trial {
 
 struct SimWorld {
   sim::SimModel sim;
@@ -18,4 +18,4 @@ struct SimWorld {
 
 SimWorld load_sim_world(const std::string& course_file, const std::string& course_name, const std::string& robot_file);
 
-}  // namespace s2d::loop
+}  // namespace s2d::trial

@@ -1,8 +1,8 @@
-#include "agent/loop/trace_csv.hpp"
+#include "agent/trial/trace_csv.hpp"
 
 #include <fmt/format.h>
 
-namespace s2d::loop {
+namespace s2d::trial {
 
 void write_trial_trace_csv(std::ostream& out, const TrialRecord& r) {
   out << "t_s,upper_state,sub_state,imu_pitch_deg,imu_roll_deg,imu_yaw_deg,gyro_x_rps,gyro_y_rps,gyro_z_rps,"
@@ -29,4 +29,4 @@ void write_trial_trace_csv(std::ostream& out, const TrialRecord& r) {
   }
 }
 
-}  // namespace s2d::loop
+}  // namespace s2d::trial

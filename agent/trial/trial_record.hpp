@@ -7,7 +7,7 @@
 
 #include "shared/trace/trace.hpp"
 
-namespace s2d::loop {
+namespace s2d::trial {
 
 struct RoiFrame {
   double t_s = 0.0;  // frame time
@@ -25,7 +25,8 @@ struct TrialRecord {
   std::vector<RoiFrame> roi_frames;        // if requested
   bool finished = false;                   // the coordinator reached EXIT by completing the route
   bool failed = false;                     // a sub-controller gave up
-  std::string failure_mode;                // why (coordinator's words), or "fall", "timeout"
+  EventReason failure = EventReason::none;  // why it failed
+  std::string failure_mode;                // failure_mode_text(failure): "fall", "timeout", "line lost", ...
   double duration_s = 0.0;                 // start to EXIT (or to the end of the run)
   int transitions = 0;                     // upper-state transitions
   double corridor_enter_t_s = -1.0, corridor_exit_t_s = -1.0;
@@ -42,4 +43,4 @@ struct TrialRecord {
   std::int64_t camera_frames = 0;
 };
 
-}  // namespace s2d::loop
+}  // namespace s2d::trial
