@@ -1,8 +1,8 @@
-// One trial in real time: the control loop on its own thread at the imposed rate (each iteration held
-// to its period with sleep_until on steady_clock; the measured period goes into telemetry), the camera
-// pipeline on a second thread that never delays the loop (the loop reads its latest result), the same
-// nav::Coordinator as the lockstep driver, and the safety supervisor between the coordinator and the
-// robot. The trial ends on its own (route done, failure, timeout, fall) or when the supervisor aborts
+// One trial in real time: the same trial runner as the lockstep driver (trial::TrialRun) with a
+// steady clock and a wire sink — the control loop on its own thread at the imposed rate (each
+// iteration held to its period by robot::Pacer; the measured period goes into telemetry), the camera
+// pipeline on a second thread that never delays the loop (the loop reads its latest result), and the
+// safety supervisor between the coordinator and the robot. The trial ends on its own (route done, failure, timeout, fall) or when the supervisor aborts
 // it (stale lowstate, lost heartbeat, stop, e-stop); either way the robot is left holding (StopMove).
 #pragma once
 #include <atomic>

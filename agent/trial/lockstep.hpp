@@ -1,7 +1,7 @@
-// The loop driver in lockstep with the simulator: the coordinator is ticked at the imposed loop
-// rate (each iteration held to its period, optionally jittered), the camera pipeline runs at the
-// camera's frame times and hands its latest result to the next iteration, and the simulator steps
-// in between on its own 2 ms clock. Everything is a function of the world, the parameters and the
+// The trial runner (trial_run.hpp) in lockstep with the simulator: its clock is simulated time, one
+// imposed loop period per iteration (optionally jittered); the camera pipeline runs at the camera's
+// frame times and hands its latest result to the next iteration, and the simulator steps in between
+// on its own 2 ms clock; the sink keeps only the record. Everything is a function of the world, the parameters and the
 // seed: the same inputs give the same record, bit for bit.
 #pragma once
 #include <cstdint>

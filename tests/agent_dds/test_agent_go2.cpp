@@ -93,7 +93,7 @@ msg::TrialEventWire run_over_dds(int domain, const std::string& kind, std::uint6
   EXPECT_TRUE(end);
   if (::testing::Test::HasFailure() || std::getenv("S2D_TEST_EVENTS"))
     for (const auto& e : c.events())
-      std::cerr << e.event.t_s << " " << e.event.kind << ": " << e.event.detail << "\n";
+      std::cerr << e.event.t_s << " " << to_string(e.event.kind) << ": " << e.event.detail << "\n";
   p.sim.stop();
   resyncs = sim_resyncs(p.sim_log);
   std::filesystem::remove(p.sim_log);
@@ -106,7 +106,7 @@ TEST(AgentGo2, StairTrialOverDdsMatchesLockstep) {
   const auto ref = lockstep("stair", 1);
   int resyncs = 0;
   const auto end = run_over_dds(130, "stair", 1, 45.0, resyncs);
-  ASSERT_EQ(end.event.kind, "finished") << end.event.detail;
+  ASSERT_EQ(end.event.kind, EventKind::finished) << end.event.detail;
   if (resyncs > 0) GTEST_SKIP() << "s2d-sim fell behind real time " << resyncs << " times (host overloaded)";
   const auto sum = nlohmann::json::parse(end.json);
   EXPECT_EQ(sum["success"].get<bool>(), ref.success) << end.json;
@@ -120,7 +120,7 @@ TEST(AgentGo2, CorridorTrialOverDdsMatchesLockstep) {
   const auto ref = lockstep("corridor", 1);
   int resyncs = 0;
   const auto end = run_over_dds(131, "corridor", 1, 45.0, resyncs);
-  ASSERT_EQ(end.event.kind, "finished") << end.event.detail;
+  ASSERT_EQ(end.event.kind, EventKind::finished) << end.event.detail;
   if (resyncs > 0) GTEST_SKIP() << "s2d-sim fell behind real time " << resyncs << " times (host overloaded)";
   const auto sum = nlohmann::json::parse(end.json);
   EXPECT_EQ(sum["success"].get<bool>(), ref.success) << end.json;

@@ -32,7 +32,7 @@ TEST(AgentSim, StartIsAnsweredAcceptedStartedFinishedWithSummaryAndTelemetry) {
       [&](const msg::TrialEventWire& e) { return e.command_seq == seq && e.console_id == "console-a"; },
       10.0);
   ASSERT_TRUE(acc);
-  ASSERT_EQ(acc->event.kind, "accepted") << acc->event.detail;
+  ASSERT_EQ(acc->event.kind, EventKind::accepted) << acc->event.detail;
   const std::uint64_t uid = acc->trial_uid;
   EXPECT_NE(uid, 0u);
   const auto started = a.wait_kind("started", 5.0);

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   for (int i = 0; std::chrono::steady_clock::now() < stop_at; ++i) {
     if (!rec.record(s2d::db::test::make_telemetry(i))) return 4;  // the test counts on no drops
     if (paced && !rec.record(s2d::db::test::make_truth(i))) return 4;
-    if (i % 100 == 0) rec.record(s2d::TrialEvent{i * 0.002, "info", "sample " + std::to_string(i)});
+    if (i % 100 == 0) rec.record(s2d::TrialEvent{i * 0.002, s2d::EventKind::info, "sample " + std::to_string(i)});
     pushed->store(i + 1, std::memory_order_release);
     if (paced && i % 10 == 9) {
       std::this_thread::sleep_until(start + std::chrono::microseconds(100LL * (i + 1)));

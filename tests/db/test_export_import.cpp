@@ -38,9 +38,9 @@ std::int64_t record_awkward_trial(const std::string& db) {
     rec.record(s);
     rec.record(test::make_truth(i));
   }
-  rec.record(TrialEvent{0.1, "transition", "LINE_FOLLOW -> STAIR_TRAVERSAL: pitch -8.5 deg < -8 deg"});
-  rec.record(TrialEvent{0.1, "sub_transition", "climb, \"burst\" 1.0 s\nthen settle"});
-  rec.record(TrialEvent{0.5, "arrival", ""});
+  rec.record(TrialEvent{0.1, EventKind::transition, "LINE_FOLLOW -> STAIR_TRAVERSAL: pitch -8.5 deg < -8 deg"});
+  rec.record(TrialEvent{0.1, EventKind::sub_transition, "climb, \"burst\" 1.0 s\nthen settle"});
+  rec.record(TrialEvent{0.5, EventKind::arrival, ""});
   RoiFrame f{0.2, 4, 2, "jpeg", {0xFF, 0xD8, 0xFF, 0xE0, 0, 1, 2, 3}};
   rec.record(f);
   rec.finish();

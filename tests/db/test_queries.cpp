@@ -35,7 +35,7 @@ TEST(Queries, TimeRangesSelectExactlyTheirRowsOfTheirTrial) {
     for (int i = 0; i < 1000; ++i) {
       ra.record(test::make_telemetry(i));
       rb.record(test::make_telemetry(i + 5000));
-      if (i % 10 == 0) ra.record(TrialEvent{i * 0.002, "info", std::to_string(i)});
+      if (i % 10 == 0) ra.record(TrialEvent{i * 0.002, EventKind::info, std::to_string(i)});
     }
     a = ra.trial_id();
     b = rb.trial_id();

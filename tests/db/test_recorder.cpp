@@ -61,7 +61,7 @@ TEST(Recorder, StoresEveryStreamExactly) {
       ASSERT_TRUE(rec.record(test::make_telemetry(i)));
       ASSERT_TRUE(rec.record(test::make_truth(i)));
       if (i % 500 == 0) {
-        ASSERT_TRUE(rec.record(TrialEvent{i * 0.002, "transition", "A -> B, \"quoted\"\nline 2"}));
+        ASSERT_TRUE(rec.record(TrialEvent{i * 0.002, EventKind::transition, "A -> B, \"quoted\"\nline 2"}));
       }
       if (i % 1000 == 0) {
         ASSERT_TRUE(rec.record(png_frame(i * 0.002)));

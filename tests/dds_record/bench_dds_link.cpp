@@ -109,7 +109,7 @@ int run_publisher(const BenchConfig& c) {
     msg::TrialEventWire e;
     e.trial_uid = kUid;
     e.stamp_ns = dds::wall_clock_ns();
-    e.event = TrialEvent{t_s, kind, "bench"};
+    e.event = event_from_text(t_s, kind, "bench");
     e.json = json;
     ev.write(msg::to_msg(e));
   };

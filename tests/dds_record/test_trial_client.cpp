@@ -40,7 +40,7 @@ struct StandInAgent {
     e.console_id = c.console_id;
     e.command_seq = c.command_seq;
     e.stamp_ns = dds::wall_clock_ns();
-    e.event = TrialEvent{0.0, kind, kind + " by the stand-in"};
+    e.event = event_from_text(0.0, kind, kind + " by the stand-in");
     e.json = json;
     events.write(msg::to_msg(e));
   }

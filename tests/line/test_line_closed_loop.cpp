@@ -141,7 +141,7 @@ TEST(LineClosedLoop, TakesTheCornersBridgesTheGapAndRecoversAfterTheBaffle) {
   const auto& baffle = t.baffles.front();
   int lost = 0;
   for (std::size_t i = 0; i < r.events.size(); ++i) {
-    if (r.events[i].kind != "lost_line") continue;
+    if (r.events[i].kind != EventKind::lost_line) continue;
     ++lost;
     EXPECT_GT(r.event_s_m[i], baffle.from_m - 1.0) << r.events[i].detail;
     EXPECT_LT(r.event_s_m[i], baffle.to_m) << r.events[i].detail;

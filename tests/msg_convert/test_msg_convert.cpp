@@ -111,7 +111,9 @@ TEST(MsgConvert, EventAndCommandRoundTripTheirStrings) {
   e.console_id = "laptop-1";
   e.command_seq = 4;
   e.stamp_ns = 99;
-  e.event = {1.25, "transition", "LINE_FOLLOW -> OBSTACLE_DETECTED: front range 0.48 m < 0.50 m"};
+  e.event = upper_transition(1.25, UpperState::LINE_FOLLOW, UpperState::OBSTACLE_DETECTED,
+                             EventReason::obstacle_ahead,
+                             "LINE_FOLLOW -> OBSTACLE_DETECTED: front range 0.48 m < 0.50 m");
   e.json = R"({"a":1})";
   const TrialEventWire b = from_msg(to_msg(e));
   EXPECT_EQ(b.trial_uid, 9u);
@@ -120,6 +122,10 @@ TEST(MsgConvert, EventAndCommandRoundTripTheirStrings) {
   EXPECT_EQ(b.event.t_s, 1.25);
   EXPECT_EQ(b.event.kind, EventKind::transition);
   EXPECT_EQ(b.event.detail, e.event.detail);
+  // The wire carries the kind's name and the text; the transition's states are read back from it.
+  EXPECT_EQ(b.event.machine, EventMachine::upper);
+  EXPECT_EQ(b.event.from_state, e.event.from_state);
+  EXPECT_EQ(b.event.to_state, e.event.to_state);
   EXPECT_EQ(b.json, e.json);
 
   TrialCommandWire c{"laptop-1", 3, 100, "start", R"({"kind":"stair","seed":1})"};
@@ -128,6 +134,15 @@ TEST(MsgConvert, EventAndCommandRoundTripTheirStrings) {
   EXPECT_EQ(cb.command_seq, 3u);
   EXPECT_EQ(cb.kind, "start");
   EXPECT_EQ(cb.config_json, c.config_json);
+}
+
+TEST(MsgConvert, AnUnknownEventKindIsAWireError) {
+  TrialEventWire e;
+  e.stamp_ns = 1;
+  e.event = {0.5, EventKind::info, "x"};
+  s2d_msg_TrialEvent m = to_msg(e);
+  std::strncpy(m.kind, "teleport", sizeof m.kind);
+  EXPECT_THROW(from_msg(m), WireError);
 }
 
 TEST(MsgConvert, LongConsoleIdIsTruncatedToItsBound) {
