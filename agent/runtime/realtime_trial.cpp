@@ -120,6 +120,7 @@ void RealtimeTrial::control_loop() {
   trial::TrialRun run(cfg_.kind, cfg_.seed, cfg_.params, cfg_.course, {cfg_.max_duration_s, cfg_.post_roll_s},
                      &sink);
   const nav::NavParams& p = run.params();
+  run.reserve(static_cast<std::size_t>(std::min(cfg_.max_duration_s, 600.0) * p.loop.rate_hz) + 16);
   safety::SupervisorState sup;
   const double t0 = trial_t0_s_;
 

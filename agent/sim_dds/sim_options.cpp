@@ -1,6 +1,9 @@
 #include "agent/sim_dds/sim_options.hpp"
 
+#include "shared/trace/trial_kind.hpp"
+
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <CLI/CLI.hpp>
 #include <charconv>
 #include <cmath>
@@ -121,8 +124,8 @@ SimDdsOptions parse_sim_dds_options(int argc, char** argv) {
     throw UsageError(fmt::format("{} (see --help)", e.what()));
   }
 
-  if (o.course != "e2e" && o.course != "line" && o.course != "corridor" && o.course != "stair")
-    throw UsageError(fmt::format("--course {}: use e2e | line | corridor | stair", o.course));
+  if (!parse_trial_kind(o.course))
+    throw UsageError(fmt::format("--course {}: use {}", o.course, fmt::join(kTrialKindNames.names(), " | ")));
   require_file("--course-file", o.course_file);
   require_file("--robot", o.robot_file);
   {

@@ -42,6 +42,9 @@ class TrialRun {
   const nav::NavParams& params() const { return params_; }
   const nav::CoordinatorState& coordinator() const { return cs_; }
 
+  // Room for this many iterations in the record (real time: no reallocation inside the loop).
+  void reserve(std::size_t iterations) { rec_.telemetry.reserve(iterations); }
+
   // One iteration's decision at in.t_s; its events are logged.
   nav::CoordinatorOutput decide(const nav::NavInputs& in);
   // Logs (and sends) one event: the simulator's, the supervisor's, the runner's.

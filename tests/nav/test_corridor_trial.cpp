@@ -60,7 +60,9 @@ TEST(CorridorTrial, SplitTurnCompletesWithoutWallContact) {
     EXPECT_NEAR(std::abs(r.summary.corridor.turn_deg), 90.0, 5.0);
     EXPECT_LT(r.summary.corridor.exit_heading_error_deg, 5.0);
     const bool yawed = std::any_of(r.record.events.begin(), r.record.events.end(), [](const TrialEvent& e) {
-      return e.kind == EventKind::sub_transition && e.detail.rfind("YAW1 -> PUSH", 0) == 0;
+      return e.kind == EventKind::sub_transition && e.machine == EventMachine::corridor &&
+             e.from_state == static_cast<std::uint8_t>(CorridorPhase::YAW1) &&
+             e.to_state == static_cast<std::uint8_t>(CorridorPhase::PUSH);
     });
     EXPECT_TRUE(yawed);
   }

@@ -3,6 +3,8 @@
 // never touches it, the line is taken up again beyond it, and the route runs on to its EXIT.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -20,6 +22,15 @@ bool has(const trial::TrialRecord& r, const std::string& kind, const std::string
   return false;
 }
 
+// An upper transition, from its typed fields.
+bool is_upper(const TrialEvent& e, UpperState from, UpperState to) {
+  return e.kind == EventKind::transition && e.machine == EventMachine::upper &&
+         e.from_state == static_cast<std::uint8_t>(from) && is_transition_to(e, to);
+}
+bool went(const trial::TrialRecord& r, UpperState from, UpperState to) {
+  return std::any_of(r.events.begin(), r.events.end(), [&](const TrialEvent& e) { return is_upper(e, from, to); });
+}
+
 TEST(EndToEnd, TheFullRouteAvoidsTheObstacleAndCompletes) {
   const trial::SimWorld w = trial::load_sim_world(default_course_file(), "e2e", sim::default_robot_file());
   const nav::NavParams p = nav::load_nav_params(nav::default_params_file());
@@ -32,15 +43,15 @@ TEST(EndToEnd, TheFullRouteAvoidsTheObstacleAndCompletes) {
     o.max_duration_s = 150.0;
     const trial::TrialRecord rec = trial::run_lockstep_trial(w, p, o, "e2e");
     EXPECT_TRUE(rec.finished && !rec.failed) << rec.failure_mode;
-    EXPECT_TRUE(has(rec, "transition", "LINE_FOLLOW -> OBSTACLE_DETECTED"));
-    EXPECT_TRUE(has(rec, "transition", "OBSTACLE_DETECTED -> AVOIDANCE"));
+    EXPECT_TRUE(went(rec, UpperState::LINE_FOLLOW, UpperState::OBSTACLE_DETECTED));
+    EXPECT_TRUE(went(rec, UpperState::OBSTACLE_DETECTED, UpperState::AVOIDANCE));
     EXPECT_FALSE(has(rec, "contact_begin", box.name));
-    EXPECT_TRUE(has(rec, "transition", "LINE_FOLLOW -> NARROW_CORRIDOR"));
-    EXPECT_TRUE(has(rec, "transition", "LINE_FOLLOW -> STAIR_TRAVERSAL"));
+    EXPECT_TRUE(went(rec, UpperState::LINE_FOLLOW, UpperState::NARROW_CORRIDOR));
+    EXPECT_TRUE(went(rec, UpperState::LINE_FOLLOW, UpperState::STAIR_TRAVERSAL));
     // The line was taken up again beyond the box (truth), before the corridor.
     double back_on_line_x = -1;
     for (const auto& e : rec.events)
-      if (e.kind == EventKind::transition && e.detail.rfind("LINE_REACQUIRE -> LINE_FOLLOW", 0) == 0) {
+      if (is_upper(e, UpperState::LINE_REACQUIRE, UpperState::LINE_FOLLOW)) {
         for (const auto& g : rec.truth)
           if (g.t_s >= e.t_s) {
             back_on_line_x = g.x_m;
