@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "agent/trial/coordinator_results.hpp"
+#include "agent/trial/trial_options.hpp"
 #include "agent/trial/trial_run.hpp"
 #include "agent/robot/clock.hpp"
 #include "agent/robot/pacer.hpp"
@@ -17,7 +18,7 @@ RealtimeTrial::RealtimeTrial(robot::RobotBackend& backend, RealtimeTrialConfig c
                              ControlInputs& controls)
     : backend_(backend), cfg_(std::move(config)), sink_(sink), controls_(controls) {
   if (!(cfg_.params.loop.rate_hz > 0)) throw std::invalid_argument("loop rate must be > 0");
-  record_.kind = cfg_.kind;
+  record_.kind = trial::trial_kind(cfg_.kind);  // ConfigError naming the kinds if unknown
   record_.seed = cfg_.seed;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "shared/trace/trace.hpp"
+#include "shared/trace/trial_kind.hpp"
 
 namespace s2d::trial {
 
@@ -17,7 +18,7 @@ struct RoiFrame {
 };
 
 struct TrialRecord {
-  std::string kind;  // e2e | line | corridor | stair
+  TrialKind kind = TrialKind::stair;
   std::uint64_t seed = 0;
   std::vector<TelemetrySample> telemetry;  // one per loop iteration
   std::vector<TruthSample> truth;          // same instants

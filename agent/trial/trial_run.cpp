@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "agent/trial/coordinator_results.hpp"
+#include "agent/trial/trial_options.hpp"
 
 namespace s2d::trial {
 
@@ -10,7 +11,7 @@ TrialRun::TrialRun(std::string kind, std::uint64_t seed, const nav::NavParams& p
                    TrialLimits limits, TrialSink* sink)
     : params_(params), course_(course), limits_(limits), sink_(sink ? sink : &null_sink_) {
   if (course.platform) params_.stair.summit_turn_deg = nav::summit_turn_deg(*course.platform);
-  rec_.kind = std::move(kind);
+  rec_.kind = trial_kind(kind);  // ConfigError naming the kinds if unknown
   rec_.seed = seed;
 }
 

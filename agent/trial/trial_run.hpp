@@ -34,7 +34,8 @@ struct TrialLimits {
 
 class TrialRun {
  public:
-  // `sink` must outlive the run (null: the record only).
+  // `kind` is the trial kind's name (ConfigError if it is none); `sink` must outlive the run (null:
+  // the record only).
   TrialRun(std::string kind, std::uint64_t seed, const nav::NavParams& params, const Course& course,
            TrialLimits limits, TrialSink* sink = nullptr);
 

@@ -8,7 +8,7 @@ namespace s2d::trial {
 
 TrialSummary summarize(const TrialRecord& r) {
   TrialSummary s;
-  s.trial = r.kind;
+  s.trial = to_string(r.kind);
   s.seed = r.seed;
   s.duration_s = r.duration_s;
   s.transitions = r.transitions;
@@ -20,8 +20,7 @@ TrialSummary summarize(const TrialRecord& r) {
   s.peak_events_at_arrival = r.peak_events_at_arrival;
   s.watchdog = r.watchdog;
   // A stair trial succeeds only on a safe arrival.
-  const auto kind = parse_trial_kind(r.kind);
-  if (kind == TrialKind::stair && s.success && s.truth_outcome && *s.truth_outcome != "safe") {
+  if (r.kind == TrialKind::stair && s.success && s.truth_outcome && *s.truth_outcome != "safe") {
     s.success = false;
     s.failure_mode = *s.truth_outcome;
   }

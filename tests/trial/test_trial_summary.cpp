@@ -21,7 +21,7 @@ TEST(TrialSummary, ArrivalRuleAndPeakCountComeFromTheStairState) {
   cs.stair.arrival = nav::ArrivalReason::absolute;
   cs.stair.peak_events_at_arrival = 3;
   trial::TrialRecord r;
-  r.kind = "stair";
+  r.kind = TrialKind::stair;
   r.events.push_back({1.0, EventKind::arrival, "rule relative: peak events 7"});  // text is not read any more
   trial::record_coordinator_results(cs, nav::NavParams{}, r);
   const trial::TrialSummary s = trial::summarize(r);
@@ -39,7 +39,7 @@ TEST(TrialSummary, ALineRouteEndingShortOfTheTrackEndFails) {
   const Course c = load_course(default_course_file(), "line");
   ASSERT_TRUE(c.track);
   trial::TrialRecord r;
-  r.kind = "line";
+  r.kind = TrialKind::line;
   r.finished = true;
   r.duration_s = 10.0;
   trial::judge_line_end(c, c.track->point_at(c.track->end_m - 2.0), r);
@@ -48,7 +48,7 @@ TEST(TrialSummary, ALineRouteEndingShortOfTheTrackEndFails) {
   EXPECT_EQ(r.failure_mode, "line lost before the track's end");
   EXPECT_LT(r.line_end_progress_m, -trial::line_end_reach_m);
   trial::TrialRecord ok;
-  ok.kind = "line";
+  ok.kind = TrialKind::line;
   ok.finished = true;
   trial::judge_line_end(c, c.track->point_at(c.track->end_m - 0.1), ok);
   EXPECT_TRUE(ok.finished);
