@@ -1,8 +1,8 @@
-// One trial in real time: the control loop on its own thread at the imposed rate (each iteration held
-// to its period with sleep_until on steady_clock; the measured period goes into telemetry), the camera
-// pipeline on a second thread that never delays the loop (the loop reads its latest result), the same
-// nav::Coordinator as the lockstep driver, and the safety supervisor between the coordinator and the
-// robot. The trial ends on its own (route done, failure, timeout, fall) or when the supervisor aborts
+// One trial in real time: the same trial runner as the lockstep driver (trial::TrialRun) with a
+// steady clock and a wire sink — the control loop on its own thread at the imposed rate (each
+// iteration held to its period by robot::Pacer; the measured period goes into telemetry), the camera
+// pipeline on a second thread that never delays the loop (the loop reads its latest result), and the
+// safety supervisor between the coordinator and the robot. The trial ends on its own (route done, failure, timeout, fall) or when the supervisor aborts
 // it (stale lowstate, lost heartbeat, stop, e-stop); either way the robot is left holding (StopMove).
 #pragma once
 #include <atomic>
@@ -12,7 +12,7 @@
 #include <string>
 #include <thread>
 
-#include "agent/loop/trial_record.hpp"
+#include "agent/trial/trial_record.hpp"
 #include "agent/nav/line/line_detect.hpp"
 #include "agent/nav/nav_params.hpp"
 #include "agent/robot/robot_backend.hpp"
@@ -64,7 +64,7 @@ class RealtimeTrial {
   void join();
   // After done(): what the trial produced (telemetry, truth, events, outcome), and why it was
   // aborted if the supervisor ended it (empty otherwise).
-  const loop::TrialRecord& record() const { return record_; }
+  const trial::TrialRecord& record() const { return record_; }
   const std::string& abort_reason() const { return abort_reason_; }
   std::uint64_t camera_frames_processed() const { return frames_done_; }
   LoopWindow take_window();
@@ -81,7 +81,7 @@ class RealtimeTrial {
   std::thread loop_thread_, camera_thread_;
   std::atomic<bool> done_{false};
   std::atomic<bool> camera_running_{false};
-  loop::TrialRecord record_;
+  trial::TrialRecord record_;
   std::string abort_reason_;
 
   // camera pipeline -> loop: the latest measurement

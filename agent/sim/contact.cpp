@@ -236,9 +236,9 @@ void report_contact(const ContactModel& cm, SimState& s, const TouchSummary& t, 
   s.max_penetration_m = std::max(s.max_penetration_m, deepest);
   if (touching && !s.in_contact) {
     s.events.push_back(
-        {s.t_s, "contact_begin", "footprint touches " + (with ? *with : std::string("a wall"))});
+        {s.t_s, EventKind::contact_begin, "footprint touches " + (with ? *with : std::string("a wall"))});
   } else if (!touching && s.in_contact) {
-    s.events.push_back({s.t_s, "contact_end", "footprint clear"});
+    s.events.push_back({s.t_s, EventKind::contact_end, "footprint clear"});
   }
   s.in_contact = touching;
   if (s.fallen) return;
@@ -250,7 +250,7 @@ void report_contact(const ContactModel& cm, SimState& s, const TouchSummary& t, 
     s.mode = SportMode::fallen;
     s.stepping = false;
     s.events.push_back(
-        {s.t_s, "fall",
+        {s.t_s, EventKind::fall,
          deep ? "a leg jammed against " + name + " (penetration " + std::to_string(deepest) + " m)"
               : "wedged against " + name + ": the walls held the commanded yaw stalled for " +
                     std::to_string(s.yaw_jam_s) + " s and a foot was caught"});

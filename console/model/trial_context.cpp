@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "agent/loop/trial_options.hpp"
+#include "agent/trial/trial_options.hpp"
 #include "agent/nav/corridor_maneuver.hpp"
 #include "agent/nav/stair_traversal.hpp"
 #include "shared/analysis/labels/stair_labels.hpp"
@@ -17,8 +17,8 @@ namespace {
 
 // The recorded configuration (s2d run / campaign options_json, or the agent's accepted config) as
 // trial options; keys it does not have keep the options' defaults.
-loop::TrialOptions options_from_config(const db::TrialInfo& info, std::vector<std::string>& notes) {
-  loop::TrialOptions o;
+trial::TrialOptions options_from_config(const db::TrialInfo& info, std::vector<std::string>& notes) {
+  trial::TrialOptions o;
   o.kind = info.kind;
   const auto j = nlohmann::json::parse(info.config_json, nullptr, false);
   if (j.is_discarded() || !j.is_object() || j.empty()) {
@@ -74,15 +74,15 @@ std::optional<double> half_width(const Course& c) {
 
 TrialContext trial_context(const db::TrialInfo& info) {
   TrialContext c;
-  loop::TrialOptions o = options_from_config(info, c.notes);
+  trial::TrialOptions o = options_from_config(info, c.notes);
   nav::NavParams p;
   try {
-    p = loop::resolve_params(o);
+    p = trial::resolve_params(o);
   } catch (const std::exception& e) {
     c.notes.push_back(fmt::format("trial parameters unreadable ({}): shipped defaults", e.what()));
-    loop::TrialOptions d;
+    trial::TrialOptions d;
     d.kind = info.kind;
-    p = loop::resolve_params(d);
+    p = trial::resolve_params(d);
   }
   c.cadence = p.stair.cadence == nav::Cadence::settle ? "settle" : "continuous";
   c.rate_hz = p.loop.rate_hz;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "agent/loop/trial_options.hpp"
+#include "agent/trial/trial_options.hpp"
 #include "db/store/trial_store.hpp"
 
 namespace s2d::console {
@@ -31,7 +31,7 @@ std::vector<TrialRow> load_trial_rows(const db::TrialStore& store) {
       if (!shipped_tried) {
         shipped_tried = true;
         try {
-          shipped = loop::resolve_params(loop::TrialOptions{});
+          shipped = trial::resolve_params(trial::TrialOptions{});
         } catch (const std::exception&) {  // left blank rather than guessed
         }
       }

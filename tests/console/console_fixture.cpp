@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "agent/loop/lockstep.hpp"
-#include "agent/loop/trial_options.hpp"
+#include "agent/trial/lockstep.hpp"
+#include "agent/trial/trial_options.hpp"
 #include "agent/sim/robot_model.hpp"
 #include "db/recording/recorder.hpp"
 #include "db/store/trial_store.hpp"
@@ -18,24 +18,24 @@ namespace s2d::console::test {
 
 RecordedTrial record_lockstep_trial(const std::string& db_path, const std::string& kind, std::uint64_t seed,
                                     const std::string& cadence, bool keep_roi) {
-  loop::TrialOptions t;
+  trial::TrialOptions t;
   t.kind = kind;
   t.seed = seed;
   if (kind == "stair") t.cadence = cadence;
   t.course_file = default_course_file();
   t.robot_file = sim::default_robot_file();
-  const nav::NavParams params = loop::resolve_params(t);
-  const loop::SimWorld world = loop::load_sim_world(t.course_file, t.kind, t.robot_file);
-  loop::LockstepOptions lo;
+  const nav::NavParams params = trial::resolve_params(t);
+  const trial::SimWorld world = trial::load_sim_world(t.course_file, t.kind, t.robot_file);
+  trial::LockstepOptions lo;
   lo.seed = seed;
-  lo.max_duration_s = loop::default_max_duration_s(kind);
-  lo.camera = loop::kind_uses_camera(kind) || keep_roi;
+  lo.max_duration_s = trial::default_max_duration_s(kind);
+  lo.camera = trial::kind_uses_camera(kind) || keep_roi;
   lo.keep_roi_jpeg = keep_roi;
   lo.roi_keep_every = 3;
-  loop::TrialRecord rec = loop::run_lockstep_trial(world, params, lo, kind);
+  trial::TrialRecord rec = trial::run_lockstep_trial(world, params, lo, kind);
   db::TrialSpec spec;
   spec.kind = kind;
-  spec.config_json = loop::options_json(t);
+  spec.config_json = trial::options_json(t);
   spec.seed = static_cast<std::int64_t>(seed);
   spec.software_version = "test";
   spec.course_name = world.sim.course.name;

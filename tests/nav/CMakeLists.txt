@@ -1,4 +1,4 @@
-s2d_add_test(test_nav SOURCES test_stair.cpp test_corridor.cpp test_coordinator.cpp test_avoidance.cpp test_params.cpp LIBS s2d_nav)
+s2d_add_test(test_nav SOURCES test_stair.cpp test_corridor.cpp test_coordinator.cpp test_avoidance.cpp test_params.cpp test_behavior_contract.cpp LIBS s2d_nav)
 if(S2D_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(bench_nav bench_nav.cpp)
@@ -6,10 +6,10 @@ if(S2D_BUILD_BENCHMARKS)
   target_compile_definitions(bench_nav PRIVATE S2D_ASSETS_DIR="${S2D_ASSETS_DIR}")
   # The corridor arms' N-seed figures (a measurement, not a check).
   add_executable(bench_corridor_trial bench_corridor_trial.cpp)
-  target_link_libraries(bench_corridor_trial PRIVATE s2d_loop benchmark::benchmark fmt::fmt)
+  target_link_libraries(bench_corridor_trial PRIVATE s2d_trial benchmark::benchmark fmt::fmt)
   target_compile_definitions(bench_corridor_trial PRIVATE S2D_ASSETS_DIR="${S2D_ASSETS_DIR}")
 endif()
-s2d_add_test(test_corridor_trial SOURCES test_corridor_trial.cpp LIBS s2d_loop)
+s2d_add_test(test_corridor_trial SOURCES test_corridor_trial.cpp LIBS s2d_trial)
 s2d_add_test(test_corridor_metrics SOURCES test_corridor_metrics.cpp LIBS s2d_labels)
 # `s2d params --list` run as a user runs it.
 s2d_add_test(test_params_cli SOURCES test_params_cli.cpp LIBS nlohmann_json::nlohmann_json)

@@ -4,22 +4,22 @@
 #include <cstdint>
 #include <string>
 
-#include "agent/loop/lockstep.hpp"
-#include "agent/loop/sim_world.hpp"
-#include "agent/loop/trial_options.hpp"
-#include "agent/loop/trial_summary.hpp"
+#include "agent/trial/lockstep.hpp"
+#include "agent/trial/sim_world.hpp"
+#include "agent/trial/trial_options.hpp"
+#include "agent/trial/trial_summary.hpp"
 
 namespace s2d::test {
 
 struct CorridorRun {
-  loop::TrialRecord record;
-  loop::TrialSummary summary;
+  trial::TrialRecord record;
+  trial::TrialSummary summary;
 };
 
 // `robot_file`: empty for the shipped assets/robot.json.
 inline CorridorRun run_corridor(const std::string& maneuver, std::uint64_t seed,
                                const std::string& robot_file = "") {
-  loop::TrialOptions t;
+  trial::TrialOptions t;
   t.kind = "corridor";
   t.seed = seed;
   t.maneuver = maneuver;
@@ -27,15 +27,15 @@ inline CorridorRun run_corridor(const std::string& maneuver, std::uint64_t seed,
   t.robot_file = std::string(S2D_ASSETS_DIR) + "/robot.json";
   if (!robot_file.empty()) t.robot_file = robot_file;
   t.base_params_file = std::string(S2D_ASSETS_DIR) + "/params.json";
-  const nav::NavParams params = loop::resolve_params(t);
-  const loop::SimWorld world = loop::load_sim_world(t.course_file, t.kind, t.robot_file);
-  loop::LockstepOptions lo;
+  const nav::NavParams params = trial::resolve_params(t);
+  const trial::SimWorld world = trial::load_sim_world(t.course_file, t.kind, t.robot_file);
+  trial::LockstepOptions lo;
   lo.seed = seed;
-  lo.max_duration_s = loop::default_max_duration_s(t.kind);
-  lo.camera = loop::kind_uses_camera(t.kind);
+  lo.max_duration_s = trial::default_max_duration_s(t.kind);
+  lo.camera = trial::kind_uses_camera(t.kind);
   CorridorRun r;
-  r.record = loop::run_lockstep_trial(world, params, lo, t.kind);
-  r.summary = loop::summarize(r.record);
+  r.record = trial::run_lockstep_trial(world, params, lo, t.kind);
+  r.summary = trial::summarize(r.record);
   return r;
 }
 

@@ -32,7 +32,9 @@ TEST(CorridorTrial, SplitTurnCompletesWithoutWallContact) {
     EXPECT_NEAR(std::abs(r.summary.corridor.turn_deg), 90.0, 5.0);
     EXPECT_LT(r.summary.corridor.exit_heading_error_deg, 5.0);
     const bool yawed = std::any_of(r.record.events.begin(), r.record.events.end(), [](const TrialEvent& e) {
-      return e.kind == "sub_transition" && e.detail.rfind("YAW1 -> PUSH", 0) == 0;
+      return e.kind == EventKind::sub_transition && e.machine == EventMachine::corridor &&
+             e.from_state == static_cast<std::uint8_t>(CorridorPhase::YAW1) &&
+             e.to_state == static_cast<std::uint8_t>(CorridorPhase::PUSH);
     });
     EXPECT_TRUE(yawed);
   }
@@ -80,7 +82,7 @@ TEST(CorridorTrial, InPlaceBaselineTouchesTheWalls) {
     // The walls are rigid: whatever the outcome, the footprint is never driven into them.
     EXPECT_LT(r.summary.corridor.max_penetration_m, 0.002);
     const bool touched = std::any_of(r.record.events.begin(), r.record.events.end(),
-                                     [](const TrialEvent& e) { return e.kind == "contact_begin"; });
+                                     [](const TrialEvent& e) { return e.kind == EventKind::contact_begin; });
     EXPECT_TRUE(touched);
   }
 }

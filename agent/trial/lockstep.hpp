@@ -1,16 +1,16 @@
-// The loop driver in lockstep with the simulator: the coordinator is ticked at the imposed loop
-// rate (each iteration held to its period, optionally jittered), the camera pipeline runs at the
-// camera's frame times and hands its latest result to the next iteration, and the simulator steps
-// in between on its own 2 ms clock. Everything is a function of the world, the parameters and the
+// The trial runner (trial_run.hpp) in lockstep with the simulator: its clock is simulated time, one
+// imposed loop period per iteration (optionally jittered); the camera pipeline runs at the camera's
+// frame times and hands its latest result to the next iteration, and the simulator steps in between
+// on its own 2 ms clock; the sink keeps only the record. Everything is a function of the world, the parameters and the
 // seed: the same inputs give the same record, bit for bit.
 #pragma once
 #include <cstdint>
 
-#include "agent/loop/sim_world.hpp"
-#include "agent/loop/trial_record.hpp"
+#include "agent/trial/sim_world.hpp"
+#include "agent/trial/trial_record.hpp"
 #include "agent/nav/nav_params.hpp"
 
-namespace s2d::loop {
+namespace s2d::trial {
 
 struct LockstepOptions {
   std::uint64_t seed = 1;
@@ -25,4 +25,4 @@ struct LockstepOptions {
 TrialRecord run_lockstep_trial(const SimWorld& world, const nav::NavParams& params, const LockstepOptions& options,
                                const std::string& kind);
 
-}  // namespace s2d::loop
+}  // namespace s2d::trial
