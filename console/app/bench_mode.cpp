@@ -91,7 +91,7 @@ int run_bench(const ConsoleOptions& o) {
     ro.telemetry_capacity = n + 1;
     db::Recorder rec(db_path, spec, ro);
     for (std::size_t i = 0; i < n; ++i) rec.record(synth(i, o.bench_rate_hz));
-    for (int k = 0; k < 40; ++k) rec.record(TrialEvent{k * o.bench_minutes * 60 / 40.0, "transition", fmt::format("synthetic {}", k)});
+    for (int k = 0; k < 40; ++k) rec.record(TrialEvent{k * o.bench_minutes * 60 / 40.0, EventKind::info, fmt::format("synthetic {}", k)});
     const auto p = rec.finish(db::TrialStatus::finished, "bench");
     std::cout << fmt::format("bench: recorded {} rows ({} dropped, {} rejected) in {:.0f} ms\n", p.committed.telemetry,
                              p.dropped.telemetry, p.rejected.telemetry, ms(t0, Clock::now()));

@@ -15,15 +15,30 @@ using plot::rgb;
 
 namespace {
 
-plot::Color event_color(const std::string& kind) {
-  if (kind == "arrival") return rgb(255, 60, 60);
-  if (kind == "transition") return rgb(200, 200, 200);
-  if (kind == "sub_transition") return rgb(120, 120, 140);
-  if (kind == "fall" || kind == "aborted" || kind == "watchdog") return rgb(255, 80, 0);
-  if (kind == "contact_begin" || kind == "contact_end") return rgb(230, 80, 200);
-  if (kind == "stumble") return rgb(255, 160, 0);
-  if (kind == "lost_line" || kind == "line_recovered") return rgb(60, 210, 200);
-  return rgb(160, 160, 160);
+plot::Color event_color(EventKind kind) {
+  switch (kind) {
+    case EventKind::arrival:
+      return rgb(255, 60, 60);
+    case EventKind::transition:
+      return rgb(200, 200, 200);
+    case EventKind::sub_transition:
+      return rgb(120, 120, 140);
+    case EventKind::fall:
+    case EventKind::aborted:
+    case EventKind::trial_end:
+    case EventKind::watchdog:
+      return rgb(255, 80, 0);
+    case EventKind::contact_begin:
+    case EventKind::contact_end:
+      return rgb(230, 80, 200);
+    case EventKind::stumble:
+      return rgb(255, 160, 0);
+    case EventKind::lost_line:
+    case EventKind::line_recovered:
+      return rgb(60, 210, 200);
+    default:
+      return rgb(160, 160, 160);
+  }
 }
 
 char g_save_name[64] = "my_layout";
@@ -140,7 +155,7 @@ void draw_frame(AppState& s, const UiServices& services) {
     PanelContext c{s, services, actions, s.source ? &s.source->data() : nullptr, {}};
     if (c.data && c.data->events_ready.load(std::memory_order_acquire))
       for (const auto& e : c.data->events)
-        c.events.push_back({e.t_s, e.kind, e.detail, event_color(e.kind)});
+        c.events.push_back({e.t_s, to_string(e.kind), e.detail, event_color(e.kind)});
     double total_w = 0;
     for (const auto& col : s.layout.columns) total_w += col.width;
     const float panels_w = avail.x - x_left;

@@ -242,7 +242,7 @@ void draw_events(PanelContext& c, const PanelSpec& p, float h) {
     if (ImGui::Selectable(label, i == held, ImGuiSelectableFlags_SpanAllColumns))
       c.actions.push_back([t = e.t_s](AppState& s) { set_cursor(s, t); });
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(e.kind.c_str());
+    ImGui::TextUnformatted(to_string(e.kind));
     ImGui::TableNextColumn();
     ImGui::TextUnformatted(e.detail.c_str());
   }

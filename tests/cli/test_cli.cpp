@@ -73,7 +73,7 @@ TEST(Cli, ANestedNearMissNamesItsCommand) {
 TEST(Cli, NoSubcommandListsTheOnesNeeded) {
   const CliRun top = s2d("");
   EXPECT_EQ(top.exit_code, 2);
-  EXPECT_THAT(top.err, HasSubstr("s2d: s2d needs a subcommand: sim, run, db,"));
+  EXPECT_THAT(top.err, HasSubstr("s2d: s2d needs a subcommand: sim, run, params, db,"));
   const CliRun stats = s2d("stats");
   EXPECT_EQ(stats.exit_code, 2);
   EXPECT_EQ(stats.err, "s2d: s2d stats needs a subcommand: ablation\n");

@@ -41,14 +41,14 @@ std::string run(const std::string& cmd, bool trial_may_fail = false) {
   return out;
 }
 
-// Wall-clock stamps, hashes over them, file paths and store-assigned ids differ between runs of the same
+// Wall-clock stamps, hashes over them, file paths (the checkout's folder) and store-assigned ids differ between runs of the same
 // campaign (trials finish in a different order with two jobs); everything else must not.
 bool volatile_key(const std::string& k) {
   const auto ends = [&](const std::string& suffix) {
     return k.size() >= suffix.size() && k.compare(k.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
-  return ends("_utc") || k == "hash" || k == "path" || k == "trial_id" || k == "prediction_chain_head" ||
-         k == "base_params_file" || k == "previous_hash";
+  return ends("_utc") || ends("_file") || k == "hash" || k == "path" || k == "trial_id" ||
+         k == "prediction_chain_head" || k == "previous_hash";
 }
 
 json normalised(const json& j) {
