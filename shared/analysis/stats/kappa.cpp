@@ -1,5 +1,7 @@
-// Cohen's kappa for two raters (Section 7.4: blind video coder against the trace criterion).
+// Cohen's kappa for two raters (Section 7.4: blind video coder against the trace criterion), with the
+// large-sample standard error of Fleiss, Cohen & Everitt (1969) and its Wald interval.
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <string>
 
@@ -10,7 +12,33 @@ namespace s2d::stats {
 
 namespace {
 
-void finish(KappaResult& r) {
+// The asymptotic variance under the alternative (kappa need not be 0), so the interval is centred on
+// the estimate; the null variance only serves a test of kappa = 0.
+double fce_variance(const KappaResult& r, const std::vector<double>& rows, const std::vector<double>& cols) {
+  const std::size_t k = r.table.size();
+  const double nn = static_cast<double>(r.n);
+  const double q = 1.0 - r.kappa;
+  double a = 0.0, b = 0.0;
+  for (std::size_t i = 0; i < k; ++i)
+    for (std::size_t j = 0; j < k; ++j) {
+      const double p = static_cast<double>(r.table[i][j]) / nn;
+      if (p == 0.0) continue;
+      if (i == j) {
+        const double d = 1.0 - (rows[i] + cols[i]) * q;
+        a += p * d * d;
+      } else {
+        const double s = cols[i] + rows[j];
+        b += p * s * s;
+      }
+    }
+  b *= q * q;
+  const double c = r.kappa - r.pe * q;
+  const double var = (a + b - c * c) / (nn * (1.0 - r.pe) * (1.0 - r.pe));
+  return std::max(var, 0.0);  // 0 up to rounding at perfect agreement
+}
+
+void finish(KappaResult& r, double level) {
+  detail::check_level("cohen_kappa", level);
   const std::size_t k = r.table.size();
   std::int64_t n = 0, agree = 0;
   std::vector<double> rows(k, 0.0), cols(k, 0.0);
@@ -35,6 +63,12 @@ void finish(KappaResult& r) {
                             "' for every item; kappa is undefined (expected agreement 1)");
   }
   r.kappa = (r.po - r.pe) / (1.0 - r.pe);
+  for (auto& v : rows) v /= nn;
+  for (auto& v : cols) v /= nn;
+  r.se = std::sqrt(fce_variance(r, rows, cols));
+  r.level = level;
+  const double z = detail::z_for_level(level);
+  r.ci = {std::max(-1.0, r.kappa - z * r.se), std::min(1.0, r.kappa + z * r.se)};
 }
 
 }  // namespace
@@ -48,18 +82,15 @@ KappaResult cohen_kappa(const std::vector<std::string>& rater_a, const std::vect
   std::map<std::string, std::size_t> index;
   for (const auto& s : rater_a) index.emplace(s, 0);
   for (const auto& s : rater_b) index.emplace(s, 0);
-  KappaResult r;
-  for (auto& [name, i] : index) {
-    i = r.categories.size();
-    r.categories.push_back(name);
-  }
-  r.table.assign(r.categories.size(), std::vector<std::int64_t>(r.categories.size(), 0));
-  for (std::size_t t = 0; t < rater_a.size(); ++t) ++r.table[index.at(rater_a[t])][index.at(rater_b[t])];
-  finish(r);
-  return r;
+  std::vector<std::string> categories;
+  for (const auto& [name, i] : index) categories.push_back(name);
+  std::vector<LabelPair> pairs;
+  pairs.reserve(rater_a.size());
+  for (std::size_t t = 0; t < rater_a.size(); ++t) pairs.push_back({rater_a[t], rater_b[t]});
+  return cohen_kappa_over(pairs, categories);
 }
 
-KappaResult cohen_kappa(const std::vector<std::vector<std::int64_t>>& table) {
+KappaResult cohen_kappa(const std::vector<std::vector<std::int64_t>>& table, double level) {
   if (table.empty()) detail::bad("cohen_kappa", "empty table");
   KappaResult r;
   for (std::size_t i = 0; i < table.size(); ++i) {
@@ -72,7 +103,33 @@ KappaResult cohen_kappa(const std::vector<std::vector<std::int64_t>>& table) {
     r.categories.push_back(std::to_string(i));
   }
   r.table = table;
-  finish(r);
+  finish(r, level);
+  return r;
+}
+
+KappaResult cohen_kappa_over(const std::vector<LabelPair>& pairs, const std::vector<std::string>& categories,
+                        double level) {
+  if (pairs.empty()) detail::bad("cohen_kappa", "no rated items");
+  if (categories.empty()) detail::bad("cohen_kappa_over", "no categories");
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < categories.size(); ++i)
+    if (!index.emplace(categories[i], i).second)
+      detail::bad("cohen_kappa", "category '" + categories[i] + "' is listed twice");
+  const auto at = [&](const std::string& label, const char* rater, std::size_t item) {
+    const auto it = index.find(label);
+    if (it == index.end()) {
+      std::string list;
+      for (const auto& c : categories) list += (list.empty() ? "" : ", ") + c;
+      detail::bad("cohen_kappa", std::string("rater ") + rater + "'s label '" + label + "' of item " +
+                                     std::to_string(item + 1) + " is not one of the categories (" + list + ")");
+    }
+    return it->second;
+  };
+  KappaResult r;
+  r.categories = categories;
+  r.table.assign(categories.size(), std::vector<std::int64_t>(categories.size(), 0));
+  for (std::size_t t = 0; t < pairs.size(); ++t) ++r.table[at(pairs[t].a, "A", t)][at(pairs[t].b, "B", t)];
+  finish(r, level);
   return r;
 }
 

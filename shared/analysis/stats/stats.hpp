@@ -196,19 +196,40 @@ double pwilcox(double q, int m, int n);
 // ---------------------------------------------------------------- kappa.cpp
 
 // Cohen's kappa for two raters over any set of categories: observed agreement po, agreement
-// expected from the raters' marginals pe, kappa = (po - pe) / (1 - pe).
+// expected from the raters' marginals pe, kappa = (po - pe) / (1 - pe), with its large-sample
+// standard error under the alternative (Fleiss, Cohen & Everitt 1969, Psychol. Bull. 72:323):
+//   var = [sum_i p_ii (1 - (p_i. + p_.i)(1 - k))^2 + (1 - k)^2 sum_{i!=j} p_ij (p_.i + p_j.)^2
+//          - (k - pe (1 - k))^2] / (n (1 - pe)^2)
+// and the Wald interval kappa -+ z se, clipped to kappa's range [-1, 1]. With perfect agreement se is
+// 0 and the interval collapses to [1, 1]: the large-sample interval says nothing there.
 struct KappaResult {
   std::int64_t n = 0;
-  std::vector<std::string> categories;           // sorted; rows = rater A, columns = rater B
+  std::vector<std::string> categories;           // rows = rater A, columns = rater B
   std::vector<std::vector<std::int64_t>> table;  // table[i][j]: A said categories[i], B categories[j]
   double po = 0.0;
   double pe = 0.0;
   double kappa = 0.0;
+  double se = 0.0;      // Fleiss-Cohen-Everitt large-sample SE of kappa (non-null)
+  double level = 0.95;  // of `ci`
+  Interval ci;          // kappa -+ qnorm(1 - (1 - level)/2) se, clipped to [-1, 1]
 };
-// Labels of the same items by two raters (same length, non-empty). Throws std::domain_error when
-// pe = 1 (both raters used one and the same category throughout), where kappa is undefined.
+// Labels of the same items by two raters (same length, non-empty), over the sorted union of the
+// categories they used. Throws std::domain_error when pe = 1 (both raters used one and the same
+// category throughout), where kappa is undefined.
 KappaResult cohen_kappa(const std::vector<std::string>& rater_a, const std::vector<std::string>& rater_b);
 // From a square agreement table (non-negative, non-empty total); categories are named "0", "1", ...
-KappaResult cohen_kappa(const std::vector<std::vector<std::int64_t>>& table);
+KappaResult cohen_kappa(const std::vector<std::vector<std::int64_t>>& table, double level = 0.95);
+
+// One item's labels by the two raters.
+struct LabelPair {
+  std::string a;
+  std::string b;
+};
+// Over a given vocabulary (e.g. a trial kind's outcomes), in its order: categories no rater used stay
+// as zero rows and columns (they change neither po nor pe). A label outside the vocabulary, a category
+// listed twice, no pairs or a level outside (0, 1) throws std::invalid_argument; pe = 1 throws
+// std::domain_error.
+KappaResult cohen_kappa_over(const std::vector<LabelPair>& pairs, const std::vector<std::string>& categories,
+                        double level = 0.95);
 
 }  // namespace s2d::stats
