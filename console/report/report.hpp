@@ -80,16 +80,28 @@ struct CorridorReport {
   std::optional<TestOutcome> fisher_failure, fisher_contact, mw_exit_heading_error, mw_corridor_time;
 };
 
-// Kappa between two raters over the stair trials both labelled (unscorable excluded), on the trace
-// criterion's own question: overshoot or not.
-struct KappaPair {
-  std::string rater_a, rater_b;
-  std::int64_t n = 0;
-  std::optional<stats::KappaResult> result;
-  std::string error;
-  std::map<std::string, std::map<std::string, std::int64_t>> outcomes;  // rater A's outcome -> B's -> trials
+// A trial in an agreement's lists: where it is, and what each of the two sources said.
+struct AgreementTrial {
+  std::int64_t trial_id = 0;
+  std::string cell;       // the campaign's cell key
+  std::int64_t seed = 0;  // the trial's seed
+  std::string outcome_a, outcome_b;  // the two sources' current outcomes
 };
 
+// Cohen's kappa between two label sources (a blind coder is "blind_coder:NAME", one source per coder)
+// over the trials of one kind that both labelled, each source's current revision.
+struct Agreement {
+  std::string kind;
+  std::optional<std::string> campaign;  // none: every campaign the report read
+  std::string question;                 // "outcome" (the kind's outcomes) or "overshoot"
+  std::string source_a, source_b;
+  std::int64_t n = 0;                   // trials both sources scored (neither said unscorable)
+  std::optional<stats::KappaResult> result;  // over the question's categories; none: `error` says why
+  std::string error;
+  std::vector<AgreementTrial> disagreements;  // scored by both, answered differently
+  std::vector<AgreementTrial> unscorable;     // labelled by both, left out: one or both said unscorable
+  std::map<std::string, std::map<std::string, std::int64_t>> outcomes;  // A's outcome -> B's -> trials, scored
+};
 // Table 8 and Section 6.4.
 struct AblationReport {
   std::vector<StairCellCount> cells;  // matrix + sensitivity, by the trace criterion
@@ -102,7 +114,7 @@ struct AblationReport {
   std::optional<stats::LogisticFit> with_legacy_fit;  // every continuous cell plus the legacy batch
   std::string with_legacy_error;
   std::vector<H3Check> h3;
-  std::vector<KappaPair> kappa;
+  std::vector<Agreement> kappa;  // stair, every campaign read, question "overshoot" (n > 0 only)
   std::int64_t stair_trials = 0;
   std::int64_t excluded = 0;  // trace criterion undefined (no stair segment), all stair cells
 };
@@ -110,10 +122,29 @@ struct AblationReport {
 struct Report {
   Study study;
   AblationReport ablation;
+  // Per campaign (and across them when the report reads several), per trial kind, per question, per
+  // pair of sources that labelled the same trials.
+  std::vector<Agreement> agreement;
   CorridorReport corridor;
   E2eReport e2e;
   LineReport line;
 };
+
+// The question an agreement asks of every label: the category the outcome answers, or none when the
+// source could not score the trial.
+struct AgreementQuestion {
+  std::string name;
+  std::vector<std::string> categories;
+  std::optional<std::string> (*answer)(const std::string& outcome) = nullptr;
+};
+// The kind's outcomes as the store lists them, `unscorable` left out.
+AgreementQuestion outcome_question(const db::TrialStore& store, const std::string& kind);
+// Overshoot or not: the trace criterion's own question (every other scorable outcome is no_overshoot).
+AgreementQuestion overshoot_question();
+// Every pair of sources that labelled the same trials of `kind` in `campaign` (none: every campaign
+// read), the trace criterion first, then trace_pitch_only, ground_truth, operator and the rest sorted.
+std::vector<Agreement> agreement_pairs(const Study& s, const std::string& kind,
+                                       const std::optional<std::string>& campaign, const AgreementQuestion& q);
 
 // Reads the streams of the corridor, line and end-to-end trials from `store`.
 Report build_report(const db::TrialStore& store, Study study);

@@ -1,6 +1,5 @@
 // Table 8 and the stair analysis of Section 6.4 from the stored labels.
 #include <algorithm>
-#include <set>
 
 #include "console/report/report.hpp"
 #include "console/report/report_detail.hpp"
@@ -36,51 +35,6 @@ void analyze(const std::vector<StairCellCount>& counts, std::optional<stats::Abl
   }
 }
 
-bool overshoot_question(const std::string& outcome, std::string& answer) {
-  if (outcome == "unscorable") return false;
-  answer = outcome == "overshoot" ? "overshoot" : "no_overshoot";
-  return true;
-}
-
-std::vector<KappaPair> kappa_pairs(const Study& s) {
-  std::set<std::string> raters;
-  for (const auto& t : s.trials)
-    if (t.info.kind == "stair")
-      for (const auto& [r, o] : t.outcome) raters.insert(r);
-  // The trace criterion first, as the paper sets every other source against it.
-  std::vector<std::string> order;
-  for (const char* r : {"trace_criterion", "trace_pitch_only", "ground_truth", "operator"})
-    if (raters.erase(r)) order.emplace_back(r);
-  order.insert(order.end(), raters.begin(), raters.end());
-  std::vector<KappaPair> out;
-  for (std::size_t i = 0; i < order.size(); ++i)
-    for (std::size_t j = i + 1; j < order.size(); ++j) {
-      KappaPair k;
-      k.rater_a = order[i];
-      k.rater_b = order[j];
-      std::vector<std::string> a, b;
-      for (const auto& t : s.trials) {
-        if (t.info.kind != "stair") continue;
-        const auto oa = t.outcome.find(k.rater_a), ob = t.outcome.find(k.rater_b);
-        if (oa == t.outcome.end() || ob == t.outcome.end()) continue;
-        std::string qa, qb;
-        if (!overshoot_question(oa->second, qa) || !overshoot_question(ob->second, qb)) continue;
-        a.push_back(qa);
-        b.push_back(qb);
-        ++k.outcomes[oa->second][ob->second];
-      }
-      k.n = static_cast<std::int64_t>(a.size());
-      if (a.empty()) continue;
-      try {
-        k.result = stats::cohen_kappa(a, b);
-      } catch (const std::exception& e) {
-        k.error = e.what();
-      }
-      out.push_back(std::move(k));
-    }
-  return out;
-}
-
 }  // namespace
 
 namespace detail {
@@ -112,7 +66,9 @@ AblationReport ablation_report(const Study& s) {
     if (o == t.outcome.end() || (o->second != "overshoot" && o->second != "safe")) ++r.excluded;
   }
   r.h3 = h3_checks(s);
-  r.kappa = kappa_pairs(s);
+  // The figure the report has always given: stair trials of every campaign read, overshoot or not.
+  for (auto& k : agreement_pairs(s, "stair", std::nullopt, overshoot_question()))
+    if (k.n > 0) r.kappa.push_back(std::move(k));
   return r;
 }
 

@@ -5,6 +5,7 @@
 namespace s2d::campaign::detail {
 
 AblationReport ablation_report(const Study& s);
+std::vector<Agreement> agreement_report(const db::TrialStore& store, const Study& s);
 CorridorReport corridor_report(const db::TrialStore& store, const Study& s);
 E2eReport e2e_report(const db::TrialStore& store, const Study& s);
 LineReport line_report(const db::TrialStore& store, const Study& s);

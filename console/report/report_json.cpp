@@ -143,10 +143,20 @@ json h3_json(const std::vector<H3Check>& checks) {
   return a;
 }
 
-json kappa_json(const std::vector<KappaPair>& pairs) {
+json cross_tab(const std::map<std::string, std::map<std::string, std::int64_t>>& m) {
+  json outcomes = json::object();
+  for (const auto& [oa, row] : m) {
+    json r = json::object();
+    for (const auto& [ob, n] : row) r[ob] = n;
+    outcomes[oa] = r;
+  }
+  return outcomes;
+}
+
+json kappa_json(const std::vector<Agreement>& pairs) {
   json a = json::array();
   for (const auto& k : pairs) {
-    json j = {{"a", k.rater_a}, {"b", k.rater_b}, {"n", k.n}, {"question", "overshoot vs no overshoot"}};
+    json j = {{"a", k.source_a}, {"b", k.source_b}, {"n", k.n}, {"question", "overshoot vs no overshoot"}};
     if (k.result) {
       j["kappa"] = number(k.result->kappa);
       j["po"] = number(k.result->po);
@@ -157,13 +167,48 @@ json kappa_json(const std::vector<KappaPair>& pairs) {
       j["kappa"] = nullptr;
       j["error"] = k.error;
     }
-    json outcomes = json::object();
-    for (const auto& [oa, row] : k.outcomes) {
-      json r = json::object();
-      for (const auto& [ob, n] : row) r[ob] = n;
-      outcomes[oa] = r;
+    j["outcomes"] = cross_tab(k.outcomes);
+    a.push_back(j);
+  }
+  return a;
+}
+
+json agreement_trials(const Agreement& g, const std::vector<AgreementTrial>& v) {
+  json a = json::array();
+  for (const auto& t : v)
+    a.push_back({{"trial_id", t.trial_id},
+                 {"cell", t.cell},
+                 {"seed", t.seed},
+                 {"outcomes", {{g.source_a, t.outcome_a}, {g.source_b, t.outcome_b}}}});
+  return a;
+}
+
+json agreement_json(const std::vector<Agreement>& entries) {
+  json a = json::array();
+  for (const auto& g : entries) {
+    json j = {{"kind", g.kind},
+              {"campaign", g.campaign ? json(*g.campaign) : json(nullptr)},
+              {"question", g.question},
+              {"sources", json::array({g.source_a, g.source_b})},
+              {"n", g.n}};
+    if (g.result) {
+      const auto& k = *g.result;
+      j["kappa"] = number(k.kappa);
+      j["se"] = number(k.se);
+      j["ci95"] = interval(k.ci);
+      j["po"] = number(k.po);
+      j["pe"] = number(k.pe);
+      j["categories"] = k.categories;
+      j["confusion"] = k.table;
+    } else {
+      j["kappa"] = nullptr;
+      j["se"] = nullptr;
+      j["ci95"] = nullptr;
+      j["confusion"] = nullptr;
+      j["error"] = g.error;
     }
-    j["outcomes"] = outcomes;
+    j["disagreements"] = agreement_trials(g, g.disagreements);
+    j["unscorable"] = agreement_trials(g, g.unscorable);
     a.push_back(j);
   }
   return a;
@@ -226,6 +271,7 @@ nlohmann::ordered_json report_to_json(const Report& r) {
   if (!a.trace) out["stair"]["error"] = a.trace_error;
   out["h3"] = h3_json(a.h3);
   out["kappa"] = kappa_json(a.kappa);
+  out["agreement"] = agreement_json(r.agreement);
   out["corridor"] = corridor_json(r.corridor);
   const E2eReport& e = r.e2e;
   out["e2e"] = {{"trials", e.trials},

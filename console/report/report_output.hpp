@@ -1,6 +1,6 @@
 // The report as JSON (`s2d report --json`) and as text. JSON keys: store, ablation (the keys of
-// `s2d stats ablation --json` plus `truth`), pitch_only, sensitivity, stair, h3, kappa, corridor, e2e,
-// line; README.md documents each. Numbers that do not exist are null.
+// `s2d stats ablation --json` plus `truth`), pitch_only, sensitivity, stair, h3, kappa, agreement,
+// corridor, e2e, line; README.md documents each. Numbers that do not exist are null.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>

@@ -189,6 +189,7 @@ CorridorReport corridor_report(const db::TrialStore& store, const Study& s) {
 Report build_report(const db::TrialStore& store, Study study) {
   Report r;
   r.ablation = detail::ablation_report(study);
+  r.agreement = detail::agreement_report(store, study);
   r.corridor = detail::corridor_report(store, study);
   r.e2e = detail::e2e_report(store, study);
   r.line = detail::line_report(store, study);

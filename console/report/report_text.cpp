@@ -1,6 +1,7 @@
 // The report as text: Tables 5-8 in the paper's order of Section 6, then the stair checks.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "console/report/report_output.hpp"
@@ -149,15 +150,61 @@ void h3_text(std::string& out, const std::vector<H3Check>& checks) {
   out += "\n";
 }
 
-void kappa_text(std::string& out, const std::vector<KappaPair>& pairs) {
-  out += "Agreement between label sources on stair trials (overshoot vs no overshoot), Cohen's kappa\n";
+std::string kappa_ci(const stats::KappaResult& k) {
+  return fmt::format("kappa = {:.3f} [{:.3f}, {:.3f}]", k.kappa, k.ci.lo, k.ci.hi);
+}
+
+void kappa_text(std::string& out, const std::vector<Agreement>& pairs) {
+  out += "Agreement between label sources on stair trials (overshoot vs no overshoot), Cohen's kappa [95% CI]\n";
   if (pairs.empty()) out += "  (no two sources labelled the same trials)\n";
   for (const auto& k : pairs) {
-    out += fmt::format("  {} vs {}: n = {}, ", k.rater_a, k.rater_b, k.n);
+    out += fmt::format("  {} vs {}: n = {}, ", k.source_a, k.source_b, k.n);
     if (k.result)
-      out += fmt::format("agreement {:.1f}%, kappa = {:.3f}\n", 100 * k.result->po, k.result->kappa);
+      out += fmt::format("agreement {:.1f}%, {}\n", 100 * k.result->po, kappa_ci(*k.result));
     else
       out += "kappa undefined (" + k.error + ")\n";
+  }
+  out += "\n";
+}
+
+std::string trial_list(const std::vector<AgreementTrial>& v) {
+  std::string s;
+  for (const auto& t : v)
+    s += fmt::format("{}{} ({} / {})", s.empty() ? "" : ", ", t.trial_id, t.outcome_a, t.outcome_b);
+  return s;
+}
+
+void agreement_text(std::string& out, const std::vector<Agreement>& entries) {
+  out +=
+      "Agreement between every pair of label sources on the trials both labelled (current revisions), "
+      "Cohen's kappa\n"
+      "with the 95% CI from the large-sample SE of Fleiss, Cohen & Everitt (1969); unscorable left out\n";
+  if (entries.empty()) out += "  (no two sources labelled the same trials)\n";
+  for (const auto& g : entries) {
+    out += fmt::format("  {} trials, {}, {}: {} (rows) vs {} (columns)\n", g.kind,
+                       g.campaign ? "campaign " + *g.campaign : std::string("all campaigns"),
+                       g.question == "outcome" ? "outcomes" : "overshoot or not", g.source_a, g.source_b);
+    out += fmt::format("    n = {}, ", g.n);
+    if (!g.result) {
+      out += "kappa undefined (" + g.error + ")\n";
+    } else {
+      const auto& k = *g.result;
+      out += fmt::format("agreement {:.1f}%, {}, SE {:.3f}{}\n", 100 * k.po, kappa_ci(k), k.se,
+                         k.se == 0.0 ? " (perfect agreement: the large-sample interval is degenerate)" : "");
+      std::size_t w = 6;
+      for (const auto& c : k.categories) w = std::max(w, c.size());
+      out += fmt::format("    {:<{}}", "", w + 2);
+      for (const auto& c : k.categories) out += fmt::format(" {:>{}}", c, w);
+      out += "\n";
+      for (std::size_t i = 0; i < k.categories.size(); ++i) {
+        out += fmt::format("    {:<{}}", k.categories[i], w + 2);
+        for (const auto v : k.table[i]) out += fmt::format(" {:>{}}", v, w);
+        out += "\n";
+      }
+    }
+    if (!g.disagreements.empty())
+      out += fmt::format("    disagreements (trial id, row / column outcome): {}\n", trial_list(g.disagreements));
+    if (!g.unscorable.empty()) out += fmt::format("    left out, unscorable: {}\n", trial_list(g.unscorable));
   }
   out += "\n";
 }
@@ -217,6 +264,7 @@ std::string format_report_text(const Report& r) {
   ablation_text(out, r.ablation);
   h3_text(out, r.ablation.h3);
   kappa_text(out, r.ablation.kappa);
+  agreement_text(out, r.agreement);
   return out;
 }
 
