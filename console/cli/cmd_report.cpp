@@ -4,9 +4,9 @@
 #include <memory>
 #include <optional>
 
+#include "console/cli/cli_util.hpp"
 #include "console/report/report.hpp"
 #include "console/report/report_output.hpp"
-#include "console/cli/cli_util.hpp"
 #include "db/store/trial_store.hpp"
 
 namespace s2d::cli {
@@ -30,8 +30,8 @@ void run(const ReportOptions& o) {
 
 const CommandRegistration reg(55, [](CLI::App& app, CommandResult&) {
   auto o = std::make_shared<ReportOptions>();
-  auto* c =
-      app.add_subcommand("report", "The paper's Tables 5-8, the H1-H3 tests and kappa from a trial store");
+  auto* c = app.add_subcommand(
+      "report", "The paper's Tables 5-8, the H1-H3 tests and label agreement (kappa) from a trial store");
   c->add_option("--db", o->db, "Trial store")->required();
   c->add_option("--campaign", o->campaign, "Only this campaign (default: every campaign in the store)");
   c->add_flag("--json", o->json,

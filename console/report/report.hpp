@@ -83,8 +83,8 @@ struct CorridorReport {
 // A trial in an agreement's lists: where it is, and what each of the two sources said.
 struct AgreementTrial {
   std::int64_t trial_id = 0;
-  std::string cell;       // the campaign's cell key
-  std::int64_t seed = 0;  // the trial's seed
+  std::string cell;                  // the campaign's cell key
+  std::int64_t seed = 0;             // the trial's seed
   std::string outcome_a, outcome_b;  // the two sources' current outcomes
 };
 
@@ -95,13 +95,15 @@ struct Agreement {
   std::optional<std::string> campaign;  // none: every campaign the report read
   std::string question;                 // "outcome" (the kind's outcomes) or "overshoot"
   std::string source_a, source_b;
-  std::int64_t n = 0;                   // trials both sources scored (neither said unscorable)
+  std::int64_t n = 0;                        // trials both sources scored (neither said unscorable)
   std::optional<stats::KappaResult> result;  // over the question's categories; none: `error` says why
   std::string error;
   std::vector<AgreementTrial> disagreements;  // scored by both, answered differently
   std::vector<AgreementTrial> unscorable;     // labelled by both, left out: one or both said unscorable
-  std::map<std::string, std::map<std::string, std::int64_t>> outcomes;  // A's outcome -> B's -> trials, scored
+  // The scored trials' raw cross-tabulation: A's outcome -> B's outcome -> trials.
+  std::map<std::string, std::map<std::string, std::int64_t>> outcomes;
 };
+
 // Table 8 and Section 6.4.
 struct AblationReport {
   std::vector<StairCellCount> cells;  // matrix + sensitivity, by the trace criterion
@@ -144,7 +146,8 @@ AgreementQuestion overshoot_question();
 // Every pair of sources that labelled the same trials of `kind` in `campaign` (none: every campaign
 // read), the trace criterion first, then trace_pitch_only, ground_truth, operator and the rest sorted.
 std::vector<Agreement> agreement_pairs(const Study& s, const std::string& kind,
-                                       const std::optional<std::string>& campaign, const AgreementQuestion& q);
+                                       const std::optional<std::string>& campaign,
+                                       const AgreementQuestion& q);
 
 // Reads the streams of the corridor, line and end-to-end trials from `store`.
 Report build_report(const db::TrialStore& store, Study study);

@@ -63,7 +63,8 @@ AgreementQuestion overshoot_question() {
 }
 
 std::vector<Agreement> agreement_pairs(const Study& s, const std::string& kind,
-                                       const std::optional<std::string>& campaign, const AgreementQuestion& q) {
+                                       const std::optional<std::string>& campaign,
+                                       const AgreementQuestion& q) {
   const std::vector<std::string> order = source_order(s, kind, campaign);
   std::vector<Agreement> out;
   for (std::size_t i = 0; i < order.size(); ++i)

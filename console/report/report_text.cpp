@@ -155,7 +155,8 @@ std::string kappa_ci(const stats::KappaResult& k) {
 }
 
 void kappa_text(std::string& out, const std::vector<Agreement>& pairs) {
-  out += "Agreement between label sources on stair trials (overshoot vs no overshoot), Cohen's kappa [95% CI]\n";
+  out +=
+      "Agreement between label sources on stair trials (overshoot vs no overshoot), Cohen's kappa [95% CI]\n";
   if (pairs.empty()) out += "  (no two sources labelled the same trials)\n";
   for (const auto& k : pairs) {
     out += fmt::format("  {} vs {}: n = {}, ", k.source_a, k.source_b, k.n);
@@ -190,7 +191,7 @@ void agreement_text(std::string& out, const std::vector<Agreement>& entries) {
     } else {
       const auto& k = *g.result;
       out += fmt::format("agreement {:.1f}%, {}, SE {:.3f}{}\n", 100 * k.po, kappa_ci(k), k.se,
-                         k.se == 0.0 ? " (perfect agreement: the large-sample interval is degenerate)" : "");
+                         k.po == 1.0 ? " (perfect agreement: the large-sample interval is degenerate)" : "");
       std::size_t w = 6;
       for (const auto& c : k.categories) w = std::max(w, c.size());
       out += fmt::format("    {:<{}}", "", w + 2);
@@ -203,7 +204,8 @@ void agreement_text(std::string& out, const std::vector<Agreement>& entries) {
       }
     }
     if (!g.disagreements.empty())
-      out += fmt::format("    disagreements (trial id, row / column outcome): {}\n", trial_list(g.disagreements));
+      out += fmt::format("    disagreements (trial id, row / column outcome): {}\n",
+                         trial_list(g.disagreements));
     if (!g.unscorable.empty()) out += fmt::format("    left out, unscorable: {}\n", trial_list(g.unscorable));
   }
   out += "\n";

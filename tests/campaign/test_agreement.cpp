@@ -111,7 +111,7 @@ class AgreementStore : public ::testing::Test {
                            const std::string& outcome) { store.add_label(id, source, coder, outcome, ""); };
     // Campaign A, stair: trace criterion, ground truth, operator and blind coders alice, bob, carol.
     const std::vector<std::tuple<const char*, const char*>> trace_truth{
-        {"safe", "safe"}, {"overshoot", "overshoot"}, {"safe", "non_arrival"},
+        {"safe", "safe"},       {"overshoot", "overshoot"}, {"safe", "non_arrival"},
         {"unscorable", "safe"}, {"overshoot", "overshoot"}, {"safe", "safe"}};
     for (int i = 0; i < 6; ++i) {
       label(a_[i], "trace_criterion", "overshoot_v1", std::get<0>(trace_truth[i]));
@@ -159,8 +159,8 @@ TEST_F(AgreementStore, EveryPairThatSharesTrialsPerCampaignKindAndQuestion) {
     if (g.campaign == std::optional<std::string>("A") && g.kind == "stair" && g.question == "outcome")
       pairs.emplace_back(g.source_a, g.source_b, g.n);
   const std::vector<std::tuple<std::string, std::string, std::int64_t>> expected{
-      {tc, gt, 5},    {tc, op, 1},    {tc, alice, 4}, {tc, bob, 2}, {gt, op, 1},
-      {gt, alice, 5}, {gt, bob, 2},   {op, alice, 1}, {alice, bob, 1}};
+      {tc, gt, 5},    {tc, op, 1},  {tc, alice, 4}, {tc, bob, 2},   {gt, op, 1},
+      {gt, alice, 5}, {gt, bob, 2}, {op, alice, 1}, {alice, bob, 1}};
   EXPECT_EQ(pairs, expected);
   for (const auto& g : r.agreement) {
     EXPECT_NE(g.source_a, "blind_coder:carol");
@@ -208,7 +208,8 @@ TEST_F(AgreementStore, EveryPairThatSharesTrialsPerCampaignKindAndQuestion) {
   expect_kappa(*find(r.agreement, "A", "stair", "outcome", tc, bob), 1.0, 0.0, 1.0, 1.0);
 
   // Corridor in A: the store's corridor outcomes. kap(matrix(c(0,1,0,0,0, rep(0,5), 0,0,1,0,0,
-  //   rep(0,10)),5,byrow=TRUE)) -> 0.33333333333333331 0.15713484026367719 0.0253547057000717 0.64131196096659493
+  //   rep(0,10)),5,byrow=TRUE)) -> 0.33333333333333331 0.15713484026367719 0.0253547057000717
+  //   0.64131196096659493
   g = find(r.agreement, "A", "corridor", "outcome", gt, op);
   ASSERT_NE(g, nullptr);
   EXPECT_EQ(g->result->categories,
@@ -280,7 +281,8 @@ TEST_F(AgreementStore, TheJsonCarriesEveryFieldAndTheOneCampaignReportNoPooledEn
   EXPECT_TRUE(seen);
   // An undefined kappa is null with the reason.
   for (const auto& e : j["agreement"])
-    if (e["sources"] == nlohmann::json::array({"trace_criterion", "operator"}) && e["question"] == "outcome") {
+    if (e["sources"] == nlohmann::json::array({"trace_criterion", "operator"}) &&
+        e["question"] == "outcome") {
       EXPECT_TRUE(e["kappa"].is_null());
       EXPECT_TRUE(e["ci95"].is_null());
       EXPECT_TRUE(e.contains("error"));

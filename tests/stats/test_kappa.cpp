@@ -6,8 +6,9 @@
 //     k<-(po-pe)/(1-pe);A<-sum(diag(p)*(1-(r+c)*(1-k))^2);
 //     B<-(1-k)^2*sum((p*outer(c,r,"+")^2)[row(p)!=col(p)]);C<-(k-pe*(1-k))^2;
 //     se<-sqrt((A+B-C)/(n*(1-pe)^2));c(k=k,se=se,lo=k-qnorm(.975)*se,hi=k+qnorm(.975)*se)}
-// (R 4.2.2; printed with cat(sprintf("%.17g", kap(t)))). As a check of the formula, the standard deviation of kappa over
-// 20000 multinomial resamples of the 100-item table below is 0.0520 (set.seed(1)), against se 0.0522.
+// (R 4.2.2; printed with cat(sprintf("%.17g", kap(t)))). As a check of the formula, the standard deviation of
+// kappa over 20000 multinomial resamples of the 100-item table below is 0.0520 (set.seed(1)), against se
+// 0.0522.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -69,8 +70,8 @@ TEST(Kappa, StandardErrorAndIntervalMatchR) {
                0.016748404549708551, 0.89234250454120034);
   // The paper-consistent 2x2: kap(matrix(c(19,0,5,37),2,byrow=TRUE))
   //   0.82174167153711286 0.07515914627027806 0.67443245173859001 0.96905089133563571
-  expect_kappa(cohen_kappa({{19, 0}, {5, 37}}), 0.82174167153711286, 0.07515914627027806,
-               0.67443245173859001, 0.96905089133563571);
+  expect_kappa(cohen_kappa({{19, 0}, {5, 37}}), 0.82174167153711286, 0.07515914627027806, 0.67443245173859001,
+               0.96905089133563571);
   // 3x3, n = 100: kap(matrix(c(40,3,2, 4,25,1, 1,2,22),3,byrow=TRUE))
   //   0.79844961240310075 0.052188987602855244 0.69616107631189716 0.90073814849430434
   expect_kappa(cohen_kappa({{40, 3, 2}, {4, 25, 1}, {1, 2, 22}}), 0.79844961240310075, 0.052188987602855244,
@@ -93,8 +94,8 @@ TEST(Kappa, PerfectAgreementBelowChanceAndSmallNMatchR) {
                -0.47391077684674754);
   // Below chance, inside the range: kap(matrix(c(1,3,4,2),2,byrow=TRUE))
   //   -0.39999999999999991 0.2839718295887817 -0.95657455861795759 0.15657455861795777
-  expect_kappa(cohen_kappa({{1, 3}, {4, 2}}), -0.39999999999999991, 0.2839718295887817,
-               -0.95657455861795759, 0.15657455861795777);
+  expect_kappa(cohen_kappa({{1, 3}, {4, 2}}), -0.39999999999999991, 0.2839718295887817, -0.95657455861795759,
+               0.15657455861795777);
   // n = 4: kap(matrix(c(2,1,0,1),2,byrow=TRUE))
   //   0.5 0.375 -0.23498649420252016 1.2349864942025202 (the upper end clipped to 1)
   expect_kappa(cohen_kappa({{2, 1}, {0, 1}}), 0.5, 0.375, -0.23498649420252016, 1.0);
@@ -115,7 +116,8 @@ TEST(Kappa, OverAVocabularyKeepsUnusedOutcomesAsZeroRows) {
   const KappaResult k = cohen_kappa_over(pairs, vocabulary);
   EXPECT_EQ(k.n, 15);
   EXPECT_EQ(k.categories, vocabulary);
-  EXPECT_EQ(k.table, (std::vector<std::vector<std::int64_t>>{{5, 1, 0, 0}, {2, 6, 0, 0}, {1, 0, 0, 0}, {0, 0, 0, 0}}));
+  EXPECT_EQ(k.table,
+            (std::vector<std::vector<std::int64_t>>{{5, 1, 0, 0}, {2, 6, 0, 0}, {1, 0, 0, 0}, {0, 0, 0, 0}}));
   EXPECT_NEAR(k.po, 0.73333333333333339, 1e-15);
   EXPECT_NEAR(k.pe, 0.46222222222222220, 1e-15);
   expect_kappa(k, 0.50413223140495877, 0.19688637371736956, 0.11824202987222104, 0.89002243293769645);
@@ -133,8 +135,10 @@ TEST(Kappa, VocabularyErrorsNameTheLabel) {
     EXPECT_NE(std::string(e.what()).find("rater B's label 'fall' of item 2"), std::string::npos) << e.what();
   }
   EXPECT_THROW(cohen_kappa_over(std::vector<LabelPair>{}, vocabulary), std::invalid_argument);
-  EXPECT_THROW(cohen_kappa_over(std::vector<LabelPair>{{"safe", "safe"}}, {"safe", "safe"}), std::invalid_argument);
-  EXPECT_THROW(cohen_kappa_over(std::vector<LabelPair>{{"safe", "overshoot"}}, vocabulary, 1.0), std::invalid_argument);
+  EXPECT_THROW(cohen_kappa_over(std::vector<LabelPair>{{"safe", "safe"}}, {"safe", "safe"}),
+               std::invalid_argument);
+  EXPECT_THROW(cohen_kappa_over(std::vector<LabelPair>{{"safe", "overshoot"}}, vocabulary, 1.0),
+               std::invalid_argument);
   // Both raters said safe throughout: pe = 1 even though the vocabulary has two outcomes.
   EXPECT_THROW(cohen_kappa_over(std::vector<LabelPair>{{"safe", "safe"}, {"safe", "safe"}}, vocabulary),
                std::domain_error);

@@ -65,7 +65,8 @@ void finish(KappaResult& r, double level) {
   r.kappa = (r.po - r.pe) / (1.0 - r.pe);
   for (auto& v : rows) v /= nn;
   for (auto& v : cols) v /= nn;
-  r.se = std::sqrt(fce_variance(r, rows, cols));
+  // Perfect agreement: the variance is 0, exactly rather than up to rounding.
+  r.se = agree == n ? 0.0 : std::sqrt(fce_variance(r, rows, cols));
   r.level = level;
   const double z = detail::z_for_level(level);
   r.ci = {std::max(-1.0, r.kappa - z * r.se), std::min(1.0, r.kappa + z * r.se)};
@@ -108,7 +109,7 @@ KappaResult cohen_kappa(const std::vector<std::vector<std::int64_t>>& table, dou
 }
 
 KappaResult cohen_kappa_over(const std::vector<LabelPair>& pairs, const std::vector<std::string>& categories,
-                        double level) {
+                             double level) {
   if (pairs.empty()) detail::bad("cohen_kappa", "no rated items");
   if (categories.empty()) detail::bad("cohen_kappa_over", "no categories");
   std::map<std::string, std::size_t> index;
@@ -121,7 +122,8 @@ KappaResult cohen_kappa_over(const std::vector<LabelPair>& pairs, const std::vec
       std::string list;
       for (const auto& c : categories) list += (list.empty() ? "" : ", ") + c;
       detail::bad("cohen_kappa", std::string("rater ") + rater + "'s label '" + label + "' of item " +
-                                     std::to_string(item + 1) + " is not one of the categories (" + list + ")");
+                                     std::to_string(item + 1) + " is not one of the categories (" + list +
+                                     ")");
     }
     return it->second;
   };

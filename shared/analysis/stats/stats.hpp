@@ -230,6 +230,6 @@ struct LabelPair {
 // listed twice, no pairs or a level outside (0, 1) throws std::invalid_argument; pe = 1 throws
 // std::domain_error.
 KappaResult cohen_kappa_over(const std::vector<LabelPair>& pairs, const std::vector<std::string>& categories,
-                        double level = 0.95);
+                             double level = 0.95);
 
 }  // namespace s2d::stats
