@@ -1,13 +1,15 @@
-// `s2d db ...`: the trial store from the command line: check, list, migrate, export, export-campaign,
+// `s2d db ...`: the trial store from the command line: check, list, migrate, export (CSV or MCAP), export-campaign,
 // backup, import, label, annotate, campaign, predict. Each validates its values and reports bad input
 // as one line (UsageError / ConfigError -> exit 2); `check` exits 1 when it finds damage.
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "console/cli/cli_util.hpp"
 #include "console/cli/command_registry.hpp"
 #include "db/interchange/export.hpp"
 #include "db/interchange/import.hpp"
@@ -34,6 +36,8 @@ struct DbArgs {
   std::string text, author, json_file, preset, name;
   std::vector<std::string> cells;
   bool json = false;
+  std::string format = "csv";
+  std::size_t chunk_size = std::size_t{1} << 20;
 };
 
 std::string read_json_file(const std::string& path) {
@@ -137,18 +141,62 @@ void add_migrate(CLI::App* group, const std::shared_ptr<DbArgs>& args) {
   });
 }
 
+// `export --format csv|mcap`: CSV is one trial into a folder; MCAP is one trial into a .mcap file, or a
+// campaign into a folder with one .mcap file per trial.
+void export_trial(const DbArgs& a, bool has_trial, bool has_campaign, bool has_chunk_size) {
+  if (a.format == "csv") {
+    if (has_campaign)
+      throw UsageError("--campaign: the CSV export writes one trial (--trial ID); for a campaign use --format mcap "
+                       "or `s2d db export-campaign`");
+    if (!has_trial) throw UsageError("--trial ID is required for --format csv");
+    if (has_chunk_size) throw UsageError("--chunk-size applies to --format mcap only");
+    auto store = TrialStore::open(a.db, TrialStore::Access::read_only);
+    auto files = db::export_trial_csv(store, a.trial, a.out);
+    std::printf("trial %lld: wrote %zu files into %s\n", static_cast<long long>(a.trial), files.size(),
+                a.out.c_str());
+    return;
+  }
+  if (has_trial == has_campaign) throw UsageError("--format mcap needs exactly one of --trial ID and --campaign C");
+  std::error_code ec;
+  const bool out_is_dir = std::filesystem::is_directory(a.out, ec);
+  const bool mcap_name = std::filesystem::path(a.out).extension() == ".mcap";
+  db::McapExportOptions opt;
+  opt.chunk_bytes = a.chunk_size;
+  std::vector<db::McapExport> written;
+  if (has_trial) {
+    if (!mcap_name || out_is_dir)
+      throw UsageError(fmt::format("--out {}: with --trial, --out is the file to write and must end in .mcap", a.out));
+    require_writable_target("--out", a.out);
+    auto store = TrialStore::open(a.db, TrialStore::Access::read_only);
+    written.push_back(db::export_trial_mcap(store, a.trial, a.out, opt));
+  } else {
+    if (mcap_name || (std::filesystem::exists(a.out, ec) && !out_is_dir))
+      throw UsageError(fmt::format("--out {}: with --campaign, --out is a folder (one .mcap file per trial)", a.out));
+    auto store = TrialStore::open(a.db, TrialStore::Access::read_only);
+    written = db::export_campaign_mcap(store, a.campaign, a.out, opt);
+  }
+  for (const auto& w : written)
+    std::printf("%s: %llu messages, %llu chunks, %llu metadata records, %llu bytes\n", w.path.c_str(),
+                static_cast<unsigned long long>(w.messages), static_cast<unsigned long long>(w.chunks),
+                static_cast<unsigned long long>(w.metadata), static_cast<unsigned long long>(w.bytes));
+}
+
 void add_export(CLI::App* group, const std::shared_ptr<DbArgs>& args) {
   DbArgs& a = *args;
-  auto* exp =
-      group->add_subcommand("export", "write one trial as CSV files (telemetry, truth, events, labels, ...)");
+  auto* exp = group->add_subcommand(
+      "export", "write one trial as CSV files, or a trial or a campaign as MCAP (Foxglove, PlotJuggler)");
   add_db_option(exp, a);
-  add_trial_option(exp, a);
-  exp->add_option("--out", a.out, "directory to write into (created if missing)")->required();
-  exp->callback([args] {
-    auto store = TrialStore::open(args->db, TrialStore::Access::read_only);
-    auto files = db::export_trial_csv(store, args->trial, args->out);
-    std::printf("trial %lld: wrote %zu files into %s\n", static_cast<long long>(args->trial), files.size(),
-                args->out.c_str());
+  exp->add_option("--format", a.format, "csv (default: one trial into a folder) | mcap")
+      ->check(CLI::IsMember({"csv", "mcap"}));
+  auto* trial = exp->add_option("--trial", a.trial, "trial id (see `s2d db list`)")->check(CLI::PositiveNumber);
+  auto* campaign = exp->add_option("--campaign", a.campaign, "mcap: every trial of this campaign, one file each");
+  exp->add_option("--out", a.out,
+                  "csv: folder (created if missing); mcap --trial: F.mcap; mcap --campaign: folder (created if missing)")
+      ->required();
+  auto* chunk = exp->add_option("--chunk-size", a.chunk_size, "mcap: bytes per chunk, 4096 .. 1073741824 (default 1 MiB)")
+                    ->check(CLI::Range(std::size_t{4096}, std::size_t{1} << 30));
+  exp->callback([args, trial, campaign, chunk] {
+    export_trial(*args, trial->count() > 0, campaign->count() > 0, chunk->count() > 0);
   });
 }
 
