@@ -12,6 +12,7 @@ pkgs=(
   libboost-math-dev
   libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
   xvfb iproute2
+  nodejs npm
 )
 if [[ "${S2D_WITH_R:-0}" == 1 ]]; then pkgs+=(r-base-core); fi
 missing=()

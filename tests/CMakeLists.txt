@@ -2,10 +2,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# s2d_add_test(NAME [SERIAL] SOURCES src... LIBS lib... [TIMEOUT s] [ENV k=v...]): one test executable,
-# its cases discovered for ctest; SERIAL runs each case alone.
+# s2d_add_test(NAME [SERIAL] SOURCES src... LIBS lib... [TIMEOUT s] [ENV k=v...] [PROPERTIES k v...]): one
+# test executable, its cases discovered for ctest; SERIAL runs each case alone; PROPERTIES are more ctest
+# properties of every case (e.g. FIXTURES_REQUIRED).
 function(s2d_add_test name)
-  cmake_parse_arguments(T "SERIAL" "TIMEOUT" "SOURCES;LIBS;ENV" ${ARGN})
+  cmake_parse_arguments(T "SERIAL" "TIMEOUT" "SOURCES;LIBS;ENV;PROPERTIES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE S2D_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -18,10 +19,10 @@ function(s2d_add_test name)
   if(T_SERIAL)
     set(serial RUN_SERIAL TRUE)  # real-time tests: no other ctest test competes for the cores
   endif()
-  # ${serial} before ENVIRONMENT: with an ENV of its own, ENVIRONMENT's list reaches set_tests_properties
+  # ${serial} and ${T_PROPERTIES} before ENVIRONMENT: with an ENV of its own, ENVIRONMENT's list reaches set_tests_properties
   # as separate words, and whatever follows it is lost.
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
-    PROPERTIES TIMEOUT ${T_TIMEOUT} ${serial} ENVIRONMENT "S2D_ASSETS=${S2D_ASSETS_DIR};${T_ENV}")
+    PROPERTIES TIMEOUT ${T_TIMEOUT} ${serial} ${T_PROPERTIES} ENVIRONMENT "S2D_ASSETS=${S2D_ASSETS_DIR};${T_ENV}")
 endfunction()
 
 file(GLOB _suites LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
