@@ -22,3 +22,10 @@ s2d_add_test(test_mcap_peer SOURCES test_mcap_peer.cpp
   PROPERTIES FIXTURES_REQUIRED mcap_node)
 target_compile_definitions(test_mcap_peer PRIVATE S2D_CLI="$<TARGET_FILE:s2d>")
 add_dependencies(test_mcap_peer s2d)
+
+if(S2D_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_mcap_export bench_mcap_export.cpp)
+  target_link_libraries(bench_mcap_export PRIVATE s2d_db benchmark::benchmark)
+  target_compile_definitions(bench_mcap_export PRIVATE S2D_BINARY_DIR="${CMAKE_BINARY_DIR}")
+endif()
