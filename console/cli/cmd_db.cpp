@@ -1,6 +1,6 @@
-// `s2d db ...`: the trial store from the command line: check, list, migrate, export (CSV or MCAP), export-campaign,
-// backup, import, label, annotate, campaign, predict. Each validates its values and reports bad input
-// as one line (UsageError / ConfigError -> exit 2); `check` exits 1 when it finds damage.
+// `s2d db ...`: the trial store from the command line: check, list, migrate, export (CSV or MCAP),
+// export-campaign, backup, import, label, annotate, campaign, predict. Each validates its values and reports
+// bad input as one line (UsageError / ConfigError -> exit 2); `check` exits 1 when it finds damage.
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
@@ -146,8 +146,9 @@ void add_migrate(CLI::App* group, const std::shared_ptr<DbArgs>& args) {
 void export_trial(const DbArgs& a, bool has_trial, bool has_campaign, bool has_chunk_size) {
   if (a.format == "csv") {
     if (has_campaign)
-      throw UsageError("--campaign: the CSV export writes one trial (--trial ID); for a campaign use --format mcap "
-                       "or `s2d db export-campaign`");
+      throw UsageError(
+          "--campaign: the CSV export writes one trial (--trial ID); for a campaign use --format mcap "
+          "or `s2d db export-campaign`");
     if (!has_trial) throw UsageError("--trial ID is required for --format csv");
     if (has_chunk_size) throw UsageError("--chunk-size applies to --format mcap only");
     auto store = TrialStore::open(a.db, TrialStore::Access::read_only);
@@ -156,7 +157,8 @@ void export_trial(const DbArgs& a, bool has_trial, bool has_campaign, bool has_c
                 a.out.c_str());
     return;
   }
-  if (has_trial == has_campaign) throw UsageError("--format mcap needs exactly one of --trial ID and --campaign C");
+  if (has_trial == has_campaign)
+    throw UsageError("--format mcap needs exactly one of --trial ID and --campaign C");
   std::error_code ec;
   const bool out_is_dir = std::filesystem::is_directory(a.out, ec);
   const bool mcap_name = std::filesystem::path(a.out).extension() == ".mcap";
@@ -165,13 +167,15 @@ void export_trial(const DbArgs& a, bool has_trial, bool has_campaign, bool has_c
   std::vector<db::McapExport> written;
   if (has_trial) {
     if (!mcap_name || out_is_dir)
-      throw UsageError(fmt::format("--out {}: with --trial, --out is the file to write and must end in .mcap", a.out));
+      throw UsageError(
+          fmt::format("--out {}: with --trial, --out is the file to write and must end in .mcap", a.out));
     require_writable_target("--out", a.out);
     auto store = TrialStore::open(a.db, TrialStore::Access::read_only);
     written.push_back(db::export_trial_mcap(store, a.trial, a.out, opt));
   } else {
     if (mcap_name || (std::filesystem::exists(a.out, ec) && !out_is_dir))
-      throw UsageError(fmt::format("--out {}: with --campaign, --out is a folder (one .mcap file per trial)", a.out));
+      throw UsageError(
+          fmt::format("--out {}: with --campaign, --out is a folder (one .mcap file per trial)", a.out));
     auto store = TrialStore::open(a.db, TrialStore::Access::read_only);
     written = db::export_campaign_mcap(store, a.campaign, a.out, opt);
   }
@@ -188,12 +192,16 @@ void add_export(CLI::App* group, const std::shared_ptr<DbArgs>& args) {
   add_db_option(exp, a);
   exp->add_option("--format", a.format, "csv (default: one trial into a folder) | mcap")
       ->check(CLI::IsMember({"csv", "mcap"}));
-  auto* trial = exp->add_option("--trial", a.trial, "trial id (see `s2d db list`)")->check(CLI::PositiveNumber);
-  auto* campaign = exp->add_option("--campaign", a.campaign, "mcap: every trial of this campaign, one file each");
+  auto* trial =
+      exp->add_option("--trial", a.trial, "trial id (see `s2d db list`)")->check(CLI::PositiveNumber);
+  auto* campaign =
+      exp->add_option("--campaign", a.campaign, "mcap: every trial of this campaign, one file each");
   exp->add_option("--out", a.out,
-                  "csv: folder (created if missing); mcap --trial: F.mcap; mcap --campaign: folder (created if missing)")
+                  "csv: folder (created if missing); mcap --trial: F.mcap; mcap --campaign: folder (created "
+                  "if missing)")
       ->required();
-  auto* chunk = exp->add_option("--chunk-size", a.chunk_size, "mcap: bytes per chunk, 4096 .. 1073741824 (default 1 MiB)")
+  auto* chunk = exp->add_option("--chunk-size", a.chunk_size,
+                                "mcap: bytes per chunk, 4096 .. 1073741824 (default 1 MiB)")
                     ->check(CLI::Range(std::size_t{4096}, std::size_t{1} << 30));
   exp->callback([args, trial, campaign, chunk] {
     export_trial(*args, trial->count() > 0, campaign->count() > 0, chunk->count() > 0);

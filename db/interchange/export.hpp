@@ -1,5 +1,6 @@
 // Getting data out of the store: per-trial CSV, per-trial MCAP (for Foxglove and PlotJuggler), a
-// campaign's JSON summary, and a consistent copy of the whole file through SQLite's online backup. None of them writes to the store; open it read-only.
+// campaign's JSON summary, and a consistent copy of the whole file through SQLite's online backup. None of
+// them writes to the store; open it read-only.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -41,7 +42,8 @@ McapExport export_trial_mcap(const TrialStore& store, std::int64_t trial_id, con
 // One MCAP file per trial of the campaign in `out_dir` (created if missing), named by
 // mcap_trial_file_name. Throws ConfigError for an unknown campaign.
 std::vector<McapExport> export_campaign_mcap(const TrialStore& store, const std::string& campaign,
-                                             const std::string& out_dir, const McapExportOptions& options = {});
+                                             const std::string& out_dir,
+                                             const McapExportOptions& options = {});
 
 // "trial-000012_stair_continuous_30Hz_0.30mps_m16.mcap": the id, then the cell key with every
 // character other than letters, digits, '.', '-' and '=' as '_'.

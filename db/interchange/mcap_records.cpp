@@ -8,7 +8,8 @@ namespace {
 
 template <class T>
 void put(std::string& out, T v) {
-  for (std::size_t i = 0; i < sizeof(T); ++i) out.push_back(static_cast<char>((std::uint64_t(v) >> (8 * i)) & 0xFFu));
+  for (std::size_t i = 0; i < sizeof(T); ++i)
+    out.push_back(static_cast<char>((std::uint64_t(v) >> (8 * i)) & 0xFFu));
 }
 
 std::uint32_t length32(std::size_t n, const char* what) {
@@ -50,7 +51,8 @@ class Record {
   }
   std::uint64_t end() {
     const std::uint64_t content = out_.size() - start_ - 9;
-    for (std::size_t i = 0; i < 8; ++i) out_[start_ + 1 + i] = static_cast<char>((content >> (8 * i)) & 0xFFu);
+    for (std::size_t i = 0; i < 8; ++i)
+      out_[start_ + 1 + i] = static_cast<char>((content >> (8 * i)) & 0xFFu);
     return out_.size() - start_;
   }
 
@@ -77,8 +79,8 @@ std::uint64_t append_footer(std::string& out, std::uint64_t summary_start, std::
   return r.end();
 }
 
-std::uint64_t append_schema(std::string& out, std::uint16_t id, std::string_view name, std::string_view encoding,
-                            std::string_view data) {
+std::uint64_t append_schema(std::string& out, std::uint16_t id, std::string_view name,
+                            std::string_view encoding, std::string_view data) {
   if (id == 0) throw std::invalid_argument("MCAP: schema id 0 is reserved");
   Record r(out, Op::schema);
   put<std::uint16_t>(out, id);
@@ -88,8 +90,9 @@ std::uint64_t append_schema(std::string& out, std::uint16_t id, std::string_view
   return r.end();
 }
 
-std::uint64_t append_channel(std::string& out, std::uint16_t id, std::uint16_t schema_id, std::string_view topic,
-                             std::string_view message_encoding, const StringMap& metadata) {
+std::uint64_t append_channel(std::string& out, std::uint16_t id, std::uint16_t schema_id,
+                             std::string_view topic, std::string_view message_encoding,
+                             const StringMap& metadata) {
   Record r(out, Op::channel);
   put<std::uint16_t>(out, id);
   put<std::uint16_t>(out, schema_id);

@@ -39,10 +39,11 @@ inline constexpr std::uint64_t kFooterLength = 29;
 std::uint64_t append_header(std::string& out, std::string_view profile, std::string_view library);
 std::uint64_t append_footer(std::string& out, std::uint64_t summary_start, std::uint64_t summary_offset_start,
                             std::uint32_t summary_crc);
-std::uint64_t append_schema(std::string& out, std::uint16_t id, std::string_view name, std::string_view encoding,
-                            std::string_view data);
-std::uint64_t append_channel(std::string& out, std::uint16_t id, std::uint16_t schema_id, std::string_view topic,
-                             std::string_view message_encoding, const StringMap& metadata);
+std::uint64_t append_schema(std::string& out, std::uint16_t id, std::string_view name,
+                            std::string_view encoding, std::string_view data);
+std::uint64_t append_channel(std::string& out, std::uint16_t id, std::uint16_t schema_id,
+                             std::string_view topic, std::string_view message_encoding,
+                             const StringMap& metadata);
 std::uint64_t append_message(std::string& out, std::uint16_t channel_id, std::uint32_t sequence,
                              std::uint64_t log_time, std::uint64_t publish_time, std::string_view data);
 // An uncompressed chunk (compression ""): `records` are whole Schema/Channel/Message records.

@@ -18,7 +18,8 @@ json time_type() {
 }
 
 template <class Sample>
-json columns_schema(const char* title, const char* description, std::span<const TraceColumn<Sample>> columns) {
+json columns_schema(const char* title, const char* description,
+                    std::span<const TraceColumn<Sample>> columns) {
   json props = json::object();
   for (const auto& c : columns) {
     json p;
@@ -38,7 +39,10 @@ json columns_schema(const char* title, const char* description, std::span<const 
     if (c.type == ColumnType::upper_state)
       props["upper_state_name"] = {{"type", "string"}, {"description", "the upper state's name"}};
   }
-  return {{"title", title}, {"description", description}, {"type", "object"}, {"properties", props},
+  return {{"title", title},
+          {"description", description},
+          {"type", "object"},
+          {"properties", props},
           {"required", {"t_s"}}};
 }
 
@@ -53,7 +57,8 @@ std::string telemetry_schema() {
 }
 
 std::string truth_schema() {
-  return columns_schema(kTruthSchemaName, "The simulator's ground truth at one iteration (never seen by the agent).",
+  return columns_schema(kTruthSchemaName,
+                        "The simulator's ground truth at one iteration (never seen by the agent).",
                         truth_columns())
       .dump();
 }

@@ -170,11 +170,14 @@ McapExport export_trial_mcap(const TrialStore& store, std::int64_t trial_id, con
     const auto s = w.add_schema(schema_name, "jsonschema", std::move(schema));
     return w.add_channel(s, topic, "json", channel_meta);
   };
-  const auto ch_tel = channel(!telemetry.empty(), "/telemetry", mcap::kTelemetrySchemaName, mcap::telemetry_schema());
+  const auto ch_tel =
+      channel(!telemetry.empty(), "/telemetry", mcap::kTelemetrySchemaName, mcap::telemetry_schema());
   const auto ch_truth = channel(!truth.empty(), "/truth", mcap::kTruthSchemaName, mcap::truth_schema());
   const auto ch_events = channel(!events.empty(), "/events", mcap::kLogSchemaName, mcap::log_schema());
-  const auto ch_roi = channel(!frames.empty(), "/roi", mcap::kImageSchemaName, mcap::compressed_image_schema());
-  const auto ch_ann = channel(!annotations.empty(), "/annotations", mcap::kEventSchemaName, mcap::event_schema());
+  const auto ch_roi =
+      channel(!frames.empty(), "/roi", mcap::kImageSchemaName, mcap::compressed_image_schema());
+  const auto ch_ann =
+      channel(!annotations.empty(), "/annotations", mcap::kEventSchemaName, mcap::event_schema());
 
   std::vector<Slot> order;
   order.reserve(telemetry.size() + truth.size() + events.size() + frames.size() + annotations.size());
@@ -187,7 +190,8 @@ McapExport export_trial_mcap(const TrialStore& store, std::int64_t trial_id, con
   add(events, Stream::event, [](const TrialEvent& x) { return x.t_s; });
   add(frames, Stream::frame, [](const RoiFrame& x) { return x.t_s; });
   add(annotations, Stream::annotation, [](const Annotation& x) { return x.t_begin_s; });
-  std::stable_sort(order.begin(), order.end(), [](const Slot& a, const Slot& b) { return a.log_time < b.log_time; });
+  std::stable_sort(order.begin(), order.end(),
+                   [](const Slot& a, const Slot& b) { return a.log_time < b.log_time; });
 
   std::string msg;
   for (const Slot& s : order) {
@@ -233,8 +237,10 @@ McapExport export_trial_mcap(const TrialStore& store, std::int64_t trial_id, con
         msg += ",\"end_time\":";
         mcap::append_json_time(msg, log_time(t, a.t_end_s));
         msg += ",\"metadata\":[";
-        const std::pair<const char*, std::string> kv[] = {
-            {"kind", a.kind}, {"text", a.text}, {"author", a.author}, {"annotation_id", std::to_string(a.id)}};
+        const std::pair<const char*, std::string> kv[] = {{"kind", a.kind},
+                                                          {"text", a.text},
+                                                          {"author", a.author},
+                                                          {"annotation_id", std::to_string(a.id)}};
         for (std::size_t i = 0; i < std::size(kv); ++i) {
           msg += i ? ",{\"key\":" : "{\"key\":";
           mcap::append_json_string(msg, kv[i].first);
@@ -262,9 +268,9 @@ std::vector<McapExport> export_campaign_mcap(const TrialStore& store, const std:
   if (ec) throw StoreError(fmt::format("{}: cannot create the export directory: {}", out_dir, ec.message()));
   std::vector<McapExport> written;
   for (const auto& m : store.campaign_members(campaign)) {
-    written.push_back(
-        export_trial_mcap(store, m.trial_id, (fs::path(out_dir) / mcap_trial_file_name(m.trial_id, m.cell_key)).string(),
-                          options));
+    written.push_back(export_trial_mcap(
+        store, m.trial_id, (fs::path(out_dir) / mcap_trial_file_name(m.trial_id, m.cell_key)).string(),
+        options));
   }
   return written;
 }
@@ -274,8 +280,8 @@ std::string mcap_trial_file_name(std::int64_t trial_id, const std::string& cell_
   if (!cell_key.empty()) {
     name += '_';
     for (const char c : cell_key) {
-      const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
-                        c == '-' || c == '=';
+      const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                        c == '.' || c == '-' || c == '=';
       name += keep ? c : '_';
     }
   }

@@ -12,7 +12,8 @@
 
 namespace s2d::db::mcap {
 
-Writer::Writer(std::string path, WriterOptions options) : path_(std::move(path)), options_(std::move(options)) {
+Writer::Writer(std::string path, WriterOptions options)
+    : path_(std::move(path)), options_(std::move(options)) {
   tmp_path_ = path_ + ".tmp";
   file_ = std::fopen(tmp_path_.c_str(), "wb");
   if (!file_) throw StoreError(fmt::format("{}: cannot write: {}", path_, std::strerror(errno)));
@@ -41,7 +42,8 @@ void Writer::write(std::string_view bytes) {
 }
 
 std::uint16_t Writer::add_schema(std::string name, std::string encoding, std::string data) {
-  if (schemas_.size() >= std::numeric_limits<std::uint16_t>::max() - 1) throw StoreError("MCAP: too many schemas");
+  if (schemas_.size() >= std::numeric_limits<std::uint16_t>::max() - 1)
+    throw StoreError("MCAP: too many schemas");
   schemas_.push_back({std::move(name), std::move(encoding), std::move(data)});
   return static_cast<std::uint16_t>(schemas_.size());
 }
@@ -50,7 +52,8 @@ std::uint16_t Writer::add_channel(std::uint16_t schema_id, std::string topic, st
                                   StringMap metadata) {
   if (schema_id == 0 || schema_id > schemas_.size())
     throw StoreError(fmt::format("MCAP: channel {} names schema {}, which was not added", topic, schema_id));
-  if (channels_.size() >= std::numeric_limits<std::uint16_t>::max() - 1) throw StoreError("MCAP: too many channels");
+  if (channels_.size() >= std::numeric_limits<std::uint16_t>::max() - 1)
+    throw StoreError("MCAP: too many channels");
   Channel c;
   c.schema_id = schema_id;
   c.topic = std::move(topic);
@@ -140,7 +143,8 @@ WriteSummary Writer::finish() {
     for (std::size_t i = 0; i < channels_.size(); ++i) {
       const Channel& c = channels_[i];
       if (!c.written) continue;
-      append_channel(summary, static_cast<std::uint16_t>(i + 1), c.schema_id, c.topic, c.encoding, c.metadata);
+      append_channel(summary, static_cast<std::uint16_t>(i + 1), c.schema_id, c.topic, c.encoding,
+                     c.metadata);
       ++st.channel_count;
       st.channel_message_counts.emplace_back(static_cast<std::uint16_t>(i + 1), c.messages);
     }

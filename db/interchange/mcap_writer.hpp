@@ -16,9 +16,9 @@
 namespace s2d::db::mcap {
 
 struct WriterOptions {
-  std::string profile;                   // "" for non-ROS data
-  std::string library = "s2d";           // the writer's name in the Header
-  std::size_t chunk_bytes = 1u << 20;    // a chunk is closed once its records pass this size
+  std::string profile;                 // "" for non-ROS data
+  std::string library = "s2d";         // the writer's name in the Header
+  std::size_t chunk_bytes = 1u << 20;  // a chunk is closed once its records pass this size
 };
 
 struct WriteSummary {
@@ -72,10 +72,10 @@ class Writer {
   std::string path_, tmp_path_;
   WriterOptions options_;
   std::FILE* file_ = nullptr;
-  std::uint64_t offset_ = 0;        // bytes written so far
-  std::uint32_t data_crc_ = 0;      // CRC of every byte written before the Data End record
-  std::vector<Schema> schemas_;     // id = index + 1
-  std::vector<Channel> channels_;   // id = index + 1
+  std::uint64_t offset_ = 0;       // bytes written so far
+  std::uint32_t data_crc_ = 0;     // CRC of every byte written before the Data End record
+  std::vector<Schema> schemas_;    // id = index + 1
+  std::vector<Channel> channels_;  // id = index + 1
   std::vector<MetadataEntry> metadata_;
   std::vector<ChunkIndex> chunk_indexes_;
   // The open chunk.

@@ -76,8 +76,20 @@ const std::string& synthetic_store() {
       s.stair_margin_deg = static_cast<float>(std::fabs(std::sin(t)) * 20);
       s.stair_peak_events = static_cast<std::uint8_t>(i / 100000);
       rec.record(s);
-      rec.record(TruthSample{t, static_cast<float>(t * 0.3), 1.5f, 0.32f, 90.f, s.imu_pitch_deg, 0.f, 0.3f,
-                             {0, 0, 1, 1}, 0, 0, 0.f, 0, 0.67f});
+      rec.record(TruthSample{t,
+                             static_cast<float>(t * 0.3),
+                             1.5f,
+                             0.32f,
+                             90.f,
+                             s.imu_pitch_deg,
+                             0.f,
+                             0.3f,
+                             {0, 0, 1, 1},
+                             0,
+                             0,
+                             0.f,
+                             0,
+                             0.67f});
       if (i % 500 == 0) rec.record(TrialEvent{t, "info", "synthetic event " + std::to_string(i / 500)});
       if (i % 100 == 0) {
         RoiFrame fr{t, 160, 48, "jpeg", std::vector<std::uint8_t>(8192)};

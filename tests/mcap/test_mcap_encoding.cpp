@@ -50,7 +50,8 @@ TEST(McapRecords, HeaderMatchesTheSpecsWorkedBytes) {
 
 TEST(McapRecords, FooterDataEndAndSummaryOffset) {
   std::string out;
-  EXPECT_EQ(mcap::append_footer(out, 0x0102030405060708ull, 0x1112131415161718ull, 0xAABBCCDDu), mcap::kFooterLength);
+  EXPECT_EQ(mcap::append_footer(out, 0x0102030405060708ull, 0x1112131415161718ull, 0xAABBCCDDu),
+            mcap::kFooterLength);
   EXPECT_EQ(hex(out),
             "02 14 00 00 00 00 00 00 00 08 07 06 05 04 03 02 01 18 17 16 15 14 13 12 11 dd cc bb aa");
   out.clear();
@@ -64,8 +65,9 @@ TEST(McapRecords, FooterDataEndAndSummaryOffset) {
 TEST(McapRecords, MessageContentIs22BytesPlusData) {
   std::string out;
   EXPECT_EQ(mcap::append_message(out, 3, 7, 0x10, 0x20, "{}"), mcap::kMessageOverhead + 2);
-  EXPECT_EQ(hex(out),
-            "05 18 00 00 00 00 00 00 00 03 00 07 00 00 00 10 00 00 00 00 00 00 00 20 00 00 00 00 00 00 00 7b 7d");
+  EXPECT_EQ(
+      hex(out),
+      "05 18 00 00 00 00 00 00 00 03 00 07 00 00 00 10 00 00 00 00 00 00 00 20 00 00 00 00 00 00 00 7b 7d");
 }
 
 TEST(McapRecords, MapLengthCountsBytesNotEntries) {
@@ -77,9 +79,10 @@ TEST(McapRecords, MapLengthCountsBytesNotEntries) {
             "0b 00 00 00 01 00 00 00 61 02 00 00 00 62 63");
   out.clear();
   mcap::append_message_index(out, 5, {{1, 2}, {3, 4}});
-  EXPECT_EQ(hex(out),
-            "07 26 00 00 00 00 00 00 00 05 00 20 00 00 00 "
-            "01 00 00 00 00 00 00 00 02 00 00 00 00 00 00 00 03 00 00 00 00 00 00 00 04 00 00 00 00 00 00 00");
+  EXPECT_EQ(
+      hex(out),
+      "07 26 00 00 00 00 00 00 00 05 00 20 00 00 00 "
+      "01 00 00 00 00 00 00 00 02 00 00 00 00 00 00 00 03 00 00 00 00 00 00 00 04 00 00 00 00 00 00 00");
   out.clear();
   mcap::Statistics st;
   st.message_count = 2;
@@ -93,7 +96,8 @@ TEST(McapRecords, MapLengthCountsBytesNotEntries) {
   // 8 + 2 + 4 + 4 + 4 + 4 + 8 + 8 + (4 + 10) = 56 bytes of content; one Map<u16,u64> entry is 10 bytes
   EXPECT_EQ(hex(out),
             "0b 38 00 00 00 00 00 00 00 02 00 00 00 00 00 00 00 01 00 01 00 00 00 00 00 00 00 00 00 00 00 "
-            "01 00 00 00 05 00 00 00 00 00 00 00 06 00 00 00 00 00 00 00 0a 00 00 00 01 00 02 00 00 00 00 00 00 00");
+            "01 00 00 00 05 00 00 00 00 00 00 00 06 00 00 00 00 00 00 00 0a 00 00 00 01 00 02 00 00 00 00 00 "
+            "00 00");
 }
 
 TEST(McapRecords, ChunkCarriesSizesCrcAndEmptyCompression) {
@@ -116,8 +120,12 @@ TEST(McapRecords, SchemaIdZeroIsRefused) {
 }
 
 TEST(McapJson, Base64Rfc4648Vectors) {
-  const std::pair<const char*, const char*> v[] = {{"", ""},         {"f", "Zg=="},         {"fo", "Zm8="},
-                                                   {"foo", "Zm9v"},  {"foob", "Zm9vYg=="},  {"fooba", "Zm9vYmE="},
+  const std::pair<const char*, const char*> v[] = {{"", ""},
+                                                   {"f", "Zg=="},
+                                                   {"fo", "Zm8="},
+                                                   {"foo", "Zm9v"},
+                                                   {"foob", "Zm9vYg=="},
+                                                   {"fooba", "Zm9vYmE="},
                                                    {"foobar", "Zm9vYmFy"}};
   for (const auto& [in, want] : v) {
     std::string out;

@@ -137,8 +137,8 @@ std::set<std::string> schema_properties(const json& ch) {
 
 TEST_F(McapPeer, EveryChannelMatchesTheStoreThroughMcapCore) {
   const std::string file = dir_ + "/trial.mcap";
-  const CmdRun e = s2d("db export --db " + db_ + " --format mcap --trial " + std::to_string(trial_) + " --out " + file +
-                    " --chunk-size 65536");
+  const CmdRun e = s2d("db export --db " + db_ + " --format mcap --trial " + std::to_string(trial_) +
+                       " --out " + file + " --chunk-size 65536");
   ASSERT_EQ(e.exit_code, 0) << e.err;
   const json f = peer_read(file);
   ASSERT_FALSE(f.is_null());
@@ -166,8 +166,10 @@ TEST_F(McapPeer, EveryChannelMatchesTheStoreThroughMcapCore) {
   EXPECT_EQ(f["statistics"]["schema_count"], 5);
 
   const std::map<std::string, std::pair<std::string, std::size_t>> expected = {
-      {"/telemetry", {"s2d.Telemetry", tel.size()}},      {"/truth", {"s2d.Truth", tru.size()}},
-      {"/events", {"foxglove.Log", ev.size()}},           {"/roi", {"foxglove.CompressedImage", fr.size()}},
+      {"/telemetry", {"s2d.Telemetry", tel.size()}},
+      {"/truth", {"s2d.Truth", tru.size()}},
+      {"/events", {"foxglove.Log", ev.size()}},
+      {"/roi", {"foxglove.CompressedImage", fr.size()}},
       {"/annotations", {"foxglove.Event", ann.size()}}};
   for (const auto& [topic, want] : expected) {
     SCOPED_TRACE(topic);
@@ -250,8 +252,12 @@ TEST_F(McapPeer, EveryChannelMatchesTheStoreThroughMcapCore) {
     const json& v = ca["messages"][i]["value"];
     const std::uint64_t b = log_ns(t, ann[i].t_begin_s), e = log_ns(t, ann[i].t_end_s);
     EXPECT_EQ(ca["messages"][i]["log_time"], std::to_string(b));
-    EXPECT_EQ(v["start_time"]["sec"].get<std::uint64_t>() * 1000000000u + v["start_time"]["nsec"].get<std::uint64_t>(), b);
-    EXPECT_EQ(v["end_time"]["sec"].get<std::uint64_t>() * 1000000000u + v["end_time"]["nsec"].get<std::uint64_t>(), e);
+    EXPECT_EQ(v["start_time"]["sec"].get<std::uint64_t>() * 1000000000u +
+                  v["start_time"]["nsec"].get<std::uint64_t>(),
+              b);
+    EXPECT_EQ(
+        v["end_time"]["sec"].get<std::uint64_t>() * 1000000000u + v["end_time"]["nsec"].get<std::uint64_t>(),
+        e);
     std::map<std::string, std::string> kv;
     for (const auto& p : v["metadata"]) kv[p["key"]] = p["value"];
     EXPECT_EQ(kv["kind"], ann[i].kind);
@@ -299,9 +305,10 @@ std::size_t find_record(const std::string& bytes, std::size_t from, unsigned cha
 
 TEST_F(McapPeer, CorruptedCopiesAreRefusedByTheirCrcs) {
   const std::string file = dir_ + "/good.mcap";
-  ASSERT_EQ(s2d("db export --db " + db_ + " --format mcap --trial " + std::to_string(trial_) + " --out " + file)
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      s2d("db export --db " + db_ + " --format mcap --trial " + std::to_string(trial_) + " --out " + file)
+          .exit_code,
+      0);
   const std::string good = read_text(file);
   std::uint64_t summary_start = 0;
   for (int i = 7; i >= 0; --i)
@@ -341,7 +348,8 @@ TEST_F(McapPeer, CampaignWritesOneFilePerTrial) {
     const json f = peer_read(file);
     ASSERT_FALSE(f.is_null());
     EXPECT_EQ(f["metadata"][0]["metadata"]["trial_id"], std::to_string(m.trial_id));
-    EXPECT_EQ(channel(f, "/telemetry")->at("count").get<std::int64_t>(), store.trial(m.trial_id).rows.telemetry);
+    EXPECT_EQ(channel(f, "/telemetry")->at("count").get<std::int64_t>(),
+              store.trial(m.trial_id).rows.telemetry);
   }
   EXPECT_NE(e.out.find("messages"), std::string::npos);
 }
