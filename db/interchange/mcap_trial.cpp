@@ -76,10 +76,20 @@ void append_columns(std::string& out, const Sample& s, std::span<const TraceColu
   out.push_back('}');
 }
 
-int log_level(const std::string& kind) {
-  if (kind == "fall" || kind == "aborted") return 4;  // ERROR
-  if (kind == "watchdog" || kind == "lost_line" || kind == "stumble" || kind == "contact_begin") return 3;
-  return 2;  // INFO
+int log_level(EventKind kind) {
+  switch (kind) {
+    case EventKind::fall:
+    case EventKind::aborted:
+    case EventKind::trial_end:
+      return 4;  // ERROR
+    case EventKind::watchdog:
+    case EventKind::lost_line:
+    case EventKind::stumble:
+    case EventKind::contact_begin:
+      return 3;  // WARNING
+    default:
+      return 2;  // INFO
+  }
 }
 
 StringMap trial_metadata(const TrialStore& store, const TrialInfo& t) {
@@ -213,7 +223,7 @@ McapExport export_trial_mcap(const TrialStore& store, std::int64_t trial_id, con
         fmt::format_to(std::back_inserter(msg), ",\"level\":{},\"message\":", log_level(e.kind));
         mcap::append_json_string(msg, e.detail);
         msg += ",\"name\":";
-        mcap::append_json_string(msg, e.kind);
+        mcap::append_json_string(msg, to_string(e.kind));
         msg += ",\"file\":\"\",\"line\":0}";
         ch = ch_events;
         break;

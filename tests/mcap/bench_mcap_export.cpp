@@ -90,7 +90,7 @@ const std::string& synthetic_store() {
                              0.f,
                              0,
                              0.67f});
-      if (i % 500 == 0) rec.record(TrialEvent{t, "info", "synthetic event " + std::to_string(i / 500)});
+      if (i % 500 == 0) rec.record(TrialEvent{t, EventKind::info, "synthetic event " + std::to_string(i / 500)});
       if (i % 100 == 0) {
         RoiFrame fr{t, 160, 48, "jpeg", std::vector<std::uint8_t>(8192)};
         for (auto& b : fr.data) b = static_cast<std::uint8_t>((noise = noise * 1664525u + 1013904223u) >> 24);

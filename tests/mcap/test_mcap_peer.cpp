@@ -226,7 +226,7 @@ TEST_F(McapPeer, EveryChannelMatchesTheStoreThroughMcapCore) {
   for (std::size_t i = 0; i < ev.size(); ++i) {
     const json& v = ce["messages"][i]["value"];
     const std::uint64_t ns = log_ns(t, ev[i].t_s);
-    EXPECT_EQ(v["name"], ev[i].kind);
+    EXPECT_EQ(v["name"], to_string(ev[i].kind));
     EXPECT_EQ(v["message"], ev[i].detail);
     EXPECT_EQ(v["timestamp"]["sec"].get<std::uint64_t>(), ns / 1000000000u);
     EXPECT_EQ(v["timestamp"]["nsec"].get<std::uint64_t>(), ns % 1000000000u);
