@@ -5,6 +5,7 @@
 // records with the trial, its labels and annotations; and checks that corrupted copies are refused.
 // The trials are recorded by the campaign runner (lockstep trial + db::Recorder) into a scratch store.
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <sys/wait.h>
 
 #include <cmath>
@@ -60,7 +61,8 @@ CmdRun run(const std::string& cmd, const std::string& scratch) {
 class McapPeer : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = std::string(S2D_BINARY_DIR) + "/tests/mcap/scratch-peer";
+    // One folder per process: ctest runs each case as its own process, two at a time.
+    dir_ = std::string(S2D_BINARY_DIR) + "/tests/mcap/scratch-peer-" + std::to_string(::getpid());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     db_ = dir_ + "/store.sqlite";
