@@ -4,6 +4,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <stdexcept>
 #include <limits>
 #include <mutex>
 #include <opencv2/imgcodecs.hpp>
@@ -83,6 +85,46 @@ void load_stream(StreamColumns& dst, std::span<const db::TraceColumn<Sample>> co
   }
 }
 
+// Copies the stream's column chunks into `dst` (memcpy per chunk: they are the arrays' own types except
+// integers, widened from i16 as stored) and publishes each block of rows once all its columns are in.
+// Returns false if the trial has no chunks yet (still being recorded): read its rows then.
+template <class Sample>
+bool load_chunks(StreamColumns& dst, std::span<const db::TraceColumn<Sample>> cols, const db::TrialStore& store,
+                 std::int64_t id, db::SampleStream stream, const std::atomic<bool>& stop) {
+  // Descriptor index -> destination column (-1: the time key).
+  std::vector<int> to_dst(cols.size(), -1);
+  for (std::size_t i = 0, k = 0; i < cols.size(); ++i)
+    if (cols[i].type != db::ColumnType::time_s) to_dst[i] = static_cast<int>(k++);
+  const std::size_t cap = dst.capacity();
+  std::size_t published = 0, block_end = 0;
+  const bool had = store.read_chunks(id, stream, [&](const db::ColumnChunk& ch) {
+    if (stop.load()) throw std::runtime_error("loading stopped");
+    if (ch.first_row >= block_end) {  // a new block: every column of the previous one is in
+      published = block_end;
+      dst.publish(std::min(published, cap));
+      block_end = ch.first_row + ch.n_rows;
+    }
+    if (ch.first_row >= cap) return;
+    const std::size_t n = std::min(ch.n_rows, cap - ch.first_row);
+    const int k = to_dst[static_cast<std::size_t>(ch.column)];
+    if (k < 0) {
+      if (ch.encoding != db::ChunkEncoding::f64le) throw std::runtime_error("time chunk is not f64le");
+      std::memcpy(dst.time_data() + ch.first_row, ch.data.data(), n * sizeof(double));
+      return;
+    }
+    const auto& col = dst.columns()[static_cast<std::size_t>(k)];
+    if (col.real && ch.encoding == db::ChunkEncoding::f32le) {
+      std::memcpy(dst.real_data(col.slot) + ch.first_row, ch.data.data(), n * sizeof(float));
+    } else if (!col.real && ch.encoding == db::ChunkEncoding::i16le) {
+      std::memcpy(dst.integer_data(col.slot) + ch.first_row, ch.data.data(), n * sizeof(std::int16_t));
+    } else {
+      throw std::runtime_error(fmt::format("chunk of {} has an unexpected encoding", col.name));
+    }
+  });
+  if (had) dst.publish(std::min(block_end, cap));
+  return had;
+}
+
 class RecordedSource final : public TrialSource {
  public:
   RecordedSource(const std::string& db_path, std::int64_t id) : t0_(Clock::now()) {
@@ -120,8 +162,10 @@ void RecordedSource::load(const std::string& db_path, std::int64_t id) {
     const auto store = db::TrialStore::open(db_path, db::TrialStore::Access::read_only);
     d_.events = store.events(id);
     d_.events_ready.store(true, std::memory_order_release);
-    load_stream<TelemetrySample>(d_.telemetry, db::telemetry_columns(),
-                                 [&](db::TimeRange r) { return store.telemetry(id, r); }, stop_);
+    if (!load_chunks<TelemetrySample>(d_.telemetry, db::telemetry_columns(), store, id, db::SampleStream::telemetry,
+                                      stop_))
+      load_stream<TelemetrySample>(d_.telemetry, db::telemetry_columns(),
+                                   [&](db::TimeRange r) { return store.telemetry(id, r); }, stop_);
     d_.telemetry.build_indexes();
     d_.telemetry_ms = ms_since(t0_);
     {
@@ -133,8 +177,9 @@ void RecordedSource::load(const std::string& db_path, std::int64_t id) {
     }
     for (const auto& f : store.frames(id, {}, false)) d_.frame_t_s.push_back(f.t_s);
     d_.frames_ready.store(true, std::memory_order_release);
-    load_stream<TruthSample>(d_.truth, db::truth_columns(), [&](db::TimeRange r) { return store.truth(id, r); },
-                             stop_);
+    if (!load_chunks<TruthSample>(d_.truth, db::truth_columns(), store, id, db::SampleStream::truth, stop_))
+      load_stream<TruthSample>(d_.truth, db::truth_columns(), [&](db::TimeRange r) { return store.truth(id, r); },
+                               stop_);
     d_.truth.build_indexes();
   } catch (const std::exception& e) {
     d_.error = e.what();

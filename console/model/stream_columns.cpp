@@ -1,19 +1,44 @@
 #include "console/model/stream_columns.hpp"
 
+#include <sys/mman.h>
+
+#include <algorithm>
+#include <new>
 #include <stdexcept>
 
 namespace s2d::console {
+
+void ColumnArenaUnmap::operator()(std::byte* p) const {
+  munmap(p, bytes);
+}
 
 void StreamColumns::allocate(std::vector<Column> columns, std::size_t capacity) {
   columns_ = std::move(columns);
   std::size_t n_real = 0, n_int = 0;
   for (auto& c : columns_) c.slot = c.real ? n_real++ : n_int++;
   capacity_ = capacity;
-  t_s_.reset(new double[capacity]);
+  // Each array starts on a 64-byte boundary; the mapping is whole huge pages.
+  auto round = [](std::size_t b) { return (b + 63) / 64 * 64; };
+  const std::size_t bytes = round(capacity * sizeof(double)) + n_real * round(capacity * sizeof(float)) +
+                            n_int * round(capacity * sizeof(std::int16_t));
+  constexpr std::size_t kHuge = 2u << 20;
+  const std::size_t mapped = std::max<std::size_t>(kHuge, (bytes + kHuge - 1) / kHuge * kHuge);
+  void* p = mmap(nullptr, mapped, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (p == MAP_FAILED) throw std::bad_alloc();
+  madvise(p, mapped, MADV_HUGEPAGE);  // advice only: the kernel may keep 4 KiB pages
+  arena_ = std::unique_ptr<std::byte, ColumnArenaUnmap>(static_cast<std::byte*>(p), ColumnArenaUnmap{mapped});
+  std::byte* next = arena_.get();
+  auto take = [&](std::size_t b) {
+    std::byte* at = next;
+    next += round(b);
+    return at;
+  };
+  t_s_ = reinterpret_cast<double*>(take(capacity * sizeof(double)));
   reals_.clear();
   ints_.clear();
-  for (std::size_t i = 0; i < n_real; ++i) reals_.emplace_back(new float[capacity]);
-  for (std::size_t i = 0; i < n_int; ++i) ints_.emplace_back(new std::int16_t[capacity]);
+  for (std::size_t i = 0; i < n_real; ++i) reals_.push_back(reinterpret_cast<float*>(take(capacity * sizeof(float))));
+  for (std::size_t i = 0; i < n_int; ++i)
+    ints_.push_back(reinterpret_cast<std::int16_t*>(take(capacity * sizeof(std::int16_t))));
   indexes_.clear();
   indexed_.store(false, std::memory_order_release);
   ready_.store(0, std::memory_order_release);
@@ -22,7 +47,7 @@ void StreamColumns::allocate(std::vector<Column> columns, std::size_t capacity) 
 void StreamColumns::build_indexes() {
   const std::size_t n = ready();
   std::vector<plot::MinMaxIndex> ix;
-  for (const auto& r : reals_) ix.push_back(plot::build_minmax_index(std::span<const float>(r.get(), n)));
+  for (const auto& r : reals_) ix.push_back(plot::build_minmax_index(std::span<const float>(r, n)));
   indexes_ = std::move(ix);
   indexed_.store(true, std::memory_order_release);
 }
@@ -50,14 +75,14 @@ std::span<const float> StreamColumns::real(std::string_view name) const {
   const int i = find(name);
   if (i < 0 || !columns_[static_cast<std::size_t>(i)].real)
     throw std::out_of_range("no real column '" + std::string(name) + "'");
-  return {reals_[columns_[static_cast<std::size_t>(i)].slot].get(), ready()};
+  return {reals_[columns_[static_cast<std::size_t>(i)].slot], ready()};
 }
 
 std::span<const std::int16_t> StreamColumns::integer(std::string_view name) const {
   const int i = find(name);
   if (i < 0 || columns_[static_cast<std::size_t>(i)].real)
     throw std::out_of_range("no integer column '" + std::string(name) + "'");
-  return {ints_[columns_[static_cast<std::size_t>(i)].slot].get(), ready()};
+  return {ints_[columns_[static_cast<std::size_t>(i)].slot], ready()};
 }
 
 std::size_t StreamColumns::bytes_allocated() const {

@@ -17,6 +17,12 @@
 
 namespace s2d::console {
 
+// Frees the columns' mapping (munmap of `bytes`).
+struct ColumnArenaUnmap {
+  std::size_t bytes = 0;
+  void operator()(std::byte* p) const;
+};
+
 class StreamColumns {
  public:
   struct Column {
@@ -33,7 +39,7 @@ class StreamColumns {
   int find(std::string_view name) const;  // column index or -1
 
   // Views of the published rows. Unknown names throw std::out_of_range naming the column.
-  std::span<const double> time() const { return {t_s_.get(), ready()}; }
+  std::span<const double> time() const { return {t_s_, ready()}; }
   std::span<const float> real(std::string_view name) const;
   std::span<const std::int16_t> integer(std::string_view name) const;
   bool is_real(std::string_view name) const;
@@ -41,9 +47,9 @@ class StreamColumns {
   const plot::MinMaxIndex* index(std::string_view name) const;
 
   // Loader side: write row `i` (< capacity), then publish(n) once rows [0, n) are written.
-  double* time_data() { return t_s_.get(); }
-  float* real_data(std::size_t slot) { return reals_[slot].get(); }
-  std::int16_t* integer_data(std::size_t slot) { return ints_[slot].get(); }
+  double* time_data() { return t_s_; }
+  float* real_data(std::size_t slot) { return reals_[slot]; }
+  std::int16_t* integer_data(std::size_t slot) { return ints_[slot]; }
   void publish(std::size_t n) { ready_.store(n, std::memory_order_release); }
   // Loader side, after the last publish: builds every real column's min/max index, then publishes it.
   void build_indexes();
@@ -52,13 +58,16 @@ class StreamColumns {
   std::size_t raw_bytes(std::size_t rows) const;  // the same rows in the store's natural widths (int 1 byte)
 
  private:
-  // Left uninitialized (new T[n], not a vector): allocating 300k rows x 28 columns must not touch
-  // 36 MB of pages on the UI thread; the loader's writes touch them.
+  // Every array lives in one anonymous mapping, left untouched: allocating 300k rows x 28 columns
+  // must not touch 36 MB of pages on the UI thread; the loader's writes touch them. The mapping is
+  // advised as transparent huge pages, so the loader takes a fault per 2 MiB instead of per 4 KiB
+  // (~9k faults for a 10-minute 500 Hz trial; measured as most of the copy from the store's chunks).
   std::vector<Column> columns_;
   std::size_t capacity_ = 0;
-  std::unique_ptr<double[]> t_s_;
-  std::vector<std::unique_ptr<float[]>> reals_;
-  std::vector<std::unique_ptr<std::int16_t[]>> ints_;
+  std::unique_ptr<std::byte, ColumnArenaUnmap> arena_;
+  double* t_s_ = nullptr;
+  std::vector<float*> reals_;
+  std::vector<std::int16_t*> ints_;
   std::vector<plot::MinMaxIndex> indexes_;  // per real slot
   std::atomic<std::size_t> ready_{0};
   std::atomic<bool> indexed_{false};

@@ -6,6 +6,7 @@
 
 #include "db/interchange/import.hpp"
 #include "db/interchange/trial_csv.hpp"
+#include "db/store/sample_chunks.hpp"
 #include "db/store/sample_rows.hpp"
 #include "db/store/store_error.hpp"
 #include "db/store/store_impl.hpp"
@@ -112,6 +113,7 @@ std::int64_t import_trial_csv(TrialStore& store, const ImportRequest& req) {
     meta.bind(1, join_columns(tel.columns));
   }
   meta.bind(2, imported).bind(3, id).run();
+  chunks::write_trial_chunks(c, id);
   tx.commit();
   return id;
 }

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "db/recording/recorder_queues.hpp"
+#include "db/store/sample_chunks.hpp"
 #include "db/store/sample_rows.hpp"
 #include "db/store/store_error.hpp"
 #include "db/store/store_impl.hpp"
@@ -104,6 +105,9 @@ void Recorder::State::write_batch(const sql::Connection& c, WriterStatements& st
   // The counters go into the same transaction as the rows they count.
   auto commit = [&](bool last) {
     st.counts.write(trial_id, next.committed, next.dropped, next.rejected);
+    // The trial's chunks go into its last commit: from then on no row can come, and a crash before
+    // it leaves the trial running, to be marked interrupted (and chunked) when the file is reopened.
+    if (last && final_commit) chunks::write_trial_chunks(c, trial_id);
     if (last && final_commit)
       rows::end_trial(c, trial_id, end_status, end_note,
                       end_status == TrialStatus::interrupted ? std::optional<std::int64_t>() : now_utc_ns());

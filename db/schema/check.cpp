@@ -5,6 +5,7 @@
 #include <map>
 
 #include "db/schema/schema.hpp"
+#include "db/store/sample_chunks.hpp"
 #include "db/store/sqlite_util.hpp"
 #include "db/store/store_error.hpp"
 #include "db/store/trial_store.hpp"
@@ -148,6 +149,7 @@ CheckReport check_store(const std::string& path) {
       return r;
     }
     check_rules(c, r);
+    for (auto& p : chunks::check_chunks(c)) r.problems.push_back(std::move(p));
     check_predictions(path, r);
   } catch (const std::exception& e) {
     // Damage often shows as an error while reading rather than as an integrity_check row.

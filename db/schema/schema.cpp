@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <vector>
+
+#include "db/store/sample_chunks.hpp"
 #include "db/store/sqlite_util.hpp"
 #include "db/store/store_error.hpp"
 
@@ -42,6 +45,14 @@ void migrate(const sql::Connection& c, int target) {
     int now = static_cast<int>(sql::query_int(c, "PRAGMA user_version"));
     if (now >= v) continue;
     c.exec(migration_sql(v), fmt::format("migrate schema to version {}", v));
+    if (v == 4) {
+      // Chunks of every trial that can get no more rows; a running one gets its chunks when it ends
+      // or when a reopen marks it interrupted.
+      sql::Statement ended(c, "SELECT id FROM trials WHERE status <> 'running' ORDER BY id");
+      std::vector<std::int64_t> ids;
+      while (ended.step()) ids.push_back(ended.integer(0));
+      for (auto id : ids) chunks::write_trial_chunks(c, id);
+    }
     c.exec(fmt::format("PRAGMA user_version = {}", v), "set schema version");
     tx.commit();
   }

@@ -265,6 +265,28 @@ WHEN NEW.start_utc_ns IS NOT OLD.start_utc_ns
 BEGIN SELECT RAISE(ABORT, 'a trial''s start time is fixed once recorded'); END;
 )sql";
 
+// v4: typed column chunks, the read form of telemetry and truth (db/store/column_chunks.hpp). The rows
+// stay the record; trials.chunked_<stream> is how many rows the chunks hold, NULL while none are
+// written (a running trial). The migration step backfills the chunks of every ended trial.
+constexpr const char* kV4 = R"sql(
+CREATE TABLE sample_chunks (
+  id INTEGER PRIMARY KEY,
+  trial_id INTEGER NOT NULL REFERENCES trials(id),
+  stream TEXT NOT NULL CHECK (stream IN ('telemetry', 'truth')),
+  first_row INTEGER NOT NULL CHECK (first_row >= 0),
+  column_name TEXT NOT NULL,
+  first_t_s REAL NOT NULL,
+  last_t_s REAL NOT NULL,
+  n_rows INTEGER NOT NULL CHECK (n_rows > 0),
+  encoding TEXT NOT NULL CHECK (encoding IN ('f64le', 'f32le', 'i16le')),
+  data BLOB NOT NULL,
+  CHECK (last_t_s >= first_t_s),
+  UNIQUE (trial_id, stream, first_row, column_name)
+);
+ALTER TABLE trials ADD COLUMN chunked_telemetry INTEGER;
+ALTER TABLE trials ADD COLUMN chunked_truth INTEGER;
+)sql";
+
 }  // namespace
 
 const char* migration_sql(int to_version) {
@@ -275,6 +297,8 @@ const char* migration_sql(int to_version) {
       return kV2;
     case 3:
       return kV3;
+    case 4:
+      return kV4;
   }
   throw StoreError(fmt::format("no migration to schema version {}", to_version));
 }

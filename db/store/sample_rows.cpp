@@ -40,9 +40,18 @@ template <class Sample>
 std::vector<Sample> read_samples(const sql::Connection& c, const char* table,
                                  std::span<const TraceColumn<Sample>> columns, std::int64_t trial_id,
                                  double from_s, double to_s) {
+  std::vector<Sample> out;
+  visit_rows<Sample>(c, table, columns, trial_id, from_s, to_s, [&](const Sample& s) { out.push_back(s); });
+  return out;
+}
+
+}  // namespace
+
+template <class Sample>
+void visit_rows(const sql::Connection& c, const char* table, std::span<const TraceColumn<Sample>> columns,
+                std::int64_t trial_id, double from_s, double to_s, const std::function<void(const Sample&)>& fn) {
   sql::Statement st(c, select_sql(table, columns));
   st.bind(1, trial_id).bind(2, from_s).bind(3, to_s);
-  std::vector<Sample> out;
   while (st.step()) {
     Sample s{};
     for (std::size_t i = 0; i < columns.size(); ++i) {
@@ -57,12 +66,14 @@ std::vector<Sample> read_samples(const sql::Connection& c, const char* table,
       }
       columns[i].set(s, v);
     }
-    out.push_back(s);
+    fn(s);
   }
-  return out;
 }
-
-}  // namespace
+template void visit_rows<TelemetrySample>(const sql::Connection&, const char*,
+                                          std::span<const TraceColumn<TelemetrySample>>, std::int64_t, double,
+                                          double, const std::function<void(const TelemetrySample&)>&);
+template void visit_rows<TruthSample>(const sql::Connection&, const char*, std::span<const TraceColumn<TruthSample>>,
+                                      std::int64_t, double, double, const std::function<void(const TruthSample&)>&);
 
 template <class Sample>
 SampleInsert<Sample>::SampleInsert(const sql::Connection& c, const char* table,

@@ -2,6 +2,7 @@
 // descriptors of trace_columns.hpp. Used by the recorder, the import and the store's reads.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <span>
@@ -77,6 +78,11 @@ class FrameInsert {
  private:
   sql::Statement st_;
 };
+
+// Calls fn for each row with from_s <= t_s <= to_s, in time order (one sample in memory at a time).
+template <class Sample>
+void visit_rows(const sql::Connection& c, const char* table, std::span<const TraceColumn<Sample>> columns,
+                std::int64_t trial_id, double from_s, double to_s, const std::function<void(const Sample&)>& fn);
 
 // Rows with from_s <= t_s <= to_s, in time order, through the (trial_id, t_s) key.
 // Missing values read back as NaN (real columns) or 0 (integer columns).

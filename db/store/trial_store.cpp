@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "db/schema/schema.hpp"
+#include "db/store/sample_chunks.hpp"
 #include "db/store/sample_rows.hpp"
 #include "db/store/store_error.hpp"
 #include "db/store/store_impl.hpp"
@@ -32,6 +33,7 @@ std::vector<std::int64_t> mark_interrupted(const sql::Connection& c) {
                              "when the store was reopened at {}",
                              pid, when));
     mark.bind(2, id).run();
+    chunks::write_trial_chunks(c, id);  // it can get no more rows now
     ids.push_back(id);
   }
   tx.commit();
@@ -114,10 +116,18 @@ std::vector<std::string> TrialStore::trial_kinds() const {
 }
 
 std::vector<TelemetrySample> TrialStore::telemetry(std::int64_t trial_id, TimeRange r) const {
+  if (auto v = chunks::read_telemetry(impl_->conn, trial_id, r.from_s, r.to_s)) return std::move(*v);
   return rows::read_telemetry(impl_->conn, trial_id, r.from_s, r.to_s);
 }
 std::vector<TruthSample> TrialStore::truth(std::int64_t trial_id, TimeRange r) const {
+  if (auto v = chunks::read_truth(impl_->conn, trial_id, r.from_s, r.to_s)) return std::move(*v);
   return rows::read_truth(impl_->conn, trial_id, r.from_s, r.to_s);
+}
+bool TrialStore::read_chunks(std::int64_t trial_id, SampleStream stream,
+                             const std::function<void(const ColumnChunk&)>& fn, TimeRange r) const {
+  if (!chunks::chunked_rows(impl_->conn, trial_id, stream)) return false;
+  chunks::for_each_chunk(impl_->conn, trial_id, stream, r.from_s, r.to_s, fn);
+  return true;
 }
 std::vector<TrialEvent> TrialStore::events(std::int64_t trial_id, TimeRange r) const {
   return rows::read_events(impl_->conn, trial_id, r.from_s, r.to_s);

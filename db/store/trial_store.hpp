@@ -4,11 +4,13 @@
 // own thread and connection. SQLite stays behind the pimpl: this header does not include sqlite3.h.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "db/store/column_chunks.hpp"
 #include "db/store/records.hpp"
 #include "db/store/sample_range.hpp"
 #include "shared/trace/trace.hpp"
@@ -43,6 +45,11 @@ class TrialStore {
   // did not carry (TrialInfo::telemetry_columns) read as NaN (real fields) or 0 (integer fields).
   std::vector<TelemetrySample> telemetry(std::int64_t trial_id, TimeRange range = {}) const;
   std::vector<TruthSample> truth(std::int64_t trial_id, TimeRange range = {}) const;
+  // The stream's typed column chunks overlapping `range`, in row order, straight from the file (no
+  // per-row decoding). Returns false, calling nothing, if the trial has none yet (it is still
+  // being recorded): read telemetry()/truth() then. Chunks hold exactly the stream's rows.
+  bool read_chunks(std::int64_t trial_id, SampleStream stream, const std::function<void(const ColumnChunk&)>& fn,
+                   TimeRange range = {}) const;
   std::vector<TrialEvent> events(std::int64_t trial_id, TimeRange range = {}) const;
   std::vector<RoiFrame> frames(std::int64_t trial_id, TimeRange range = {}, bool with_data = true) const;
 

@@ -8,6 +8,7 @@
 #include "db/interchange/export.hpp"
 #include "db/recording/recorder.hpp"
 #include "db/schema/check.hpp"
+#include "db/schema/schema.hpp"
 #include "db/store/sqlite_util.hpp"
 #include "db/store/trial_store.hpp"
 #include "db_test_support.hpp"
@@ -38,7 +39,7 @@ TEST(Check, SoundStorePasses) {
   make_store(dir.file("ok.db"));
   auto r = check_store(dir.file("ok.db"));
   EXPECT_TRUE(r.ok()) << problems_of(r);
-  EXPECT_EQ(r.schema_version, 3);
+  EXPECT_EQ(r.schema_version, kSchemaVersion);
 }
 
 TEST(Check, CorruptedCopyFails) {
