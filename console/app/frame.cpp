@@ -6,6 +6,8 @@
 #include <cstring>
 
 #include "console/app/actions.hpp"
+#include "console/app/export_actions.hpp"
+#include "db/store/wall_clock.hpp"
 #include "console/app/panels.hpp"
 #include "shared/core/error.hpp"
 
@@ -35,6 +37,12 @@ void draw_menu(AppState& s, Actions& act) {
     if (ImGui::MenuItem("Fit whole trial", "F")) act.push_back([](AppState& st) { fit(st); });
     if (ImGui::MenuItem("Clear cursor B", nullptr, false, s.cursor2_t.has_value()))
       act.push_back([](AppState& st) { set_cursor2(st, std::nullopt); });
+    ImGui::Separator();
+    ImGui::Separator();
+    if (ImGui::MenuItem("Export visible range as CSV", nullptr, false, s.selected_trial.has_value()))
+      act.push_back([](AppState& st) { export_visible_csv(st, default_csv_path(st)); });
+    if (ImGui::MenuItem("Back up the whole store"))
+      act.push_back([](AppState& st) { backup_store_copy(st, default_backup_path(st, db::now_utc_ns())); });
     ImGui::Separator();
     if (ImGui::MenuItem("Quit")) act.push_back([](AppState& st) { quit(st); });
     ImGui::EndMenu();

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "console/app/actions.hpp"
+#include "console/app/export_actions.hpp"
 #include "shared/core/error.hpp"
 
 namespace s2d::console {
@@ -35,6 +36,8 @@ const std::map<std::string, VerbRule>& rules() {
       {"filter", {{}, {"campaign", "kind", "cadence", "status", "rate", "seed", "source", "outcome"}}},
       {"sort", {{"by"}, {"order"}}},
       {"screenshot", {{}, {}, true}},
+      {"export-csv", {{}, {}, true}},
+      {"backup", {{}, {}, true}},
       {"wait", {{}, {}}},
       {"quit", {{}, {}}},
   };
@@ -97,6 +100,10 @@ void check_values(const ScriptStep& s) {
     if (s.word == "auto" ? (s.args.count("min") || s.args.count("max")) : (!range || !s.word.empty()))
       throw ConfigError(fmt::format("{}: panel-y: give min=LO max=HI, or auto", w));
   }
+  if (s.verb == "export-csv" && !s.word.ends_with(".csv"))
+    throw ConfigError(fmt::format("{}: export-csv: the file '{}' must end in .csv", w, s.word));
+  if (s.verb == "backup" && s.word.empty())
+    throw ConfigError(fmt::format("{}: backup: give the copy's file name", w));
   if (s.verb == "screenshot" && !s.word.ends_with(".png"))
     throw ConfigError(fmt::format("{}: screenshot: the file '{}' must end in .png", w, s.word));
 }
@@ -196,7 +203,11 @@ void run_step(AppState& s, const ScriptStep& st, const ScriptRunner::Screenshot&
     } else if (st.verb == "screenshot") {
       wait_loaded(s);
       shot(st.word);
-    } else if (st.verb == "wait") wait_loaded(s);
+    } else if (st.verb == "export-csv") {
+      wait_loaded(s);
+      export_visible_csv(s, st.word);
+    } else if (st.verb == "backup") backup_store_copy(s, st.word);
+    else if (st.verb == "wait") wait_loaded(s);
     else if (st.verb == "quit") quit(s);
   } catch (const ConfigError& e) {
     throw ConfigError(fmt::format("{}: {}", st.where, e.what()));

@@ -17,6 +17,13 @@ namespace s2d::db {
 std::vector<std::string> export_trial_csv(const TrialStore& store, std::int64_t trial_id,
                                           const std::string& out_dir);
 
+// The trial's telemetry rows with range.from_s <= t_s <= range.to_s into one CSV file at `path` (which
+// must not exist): a header line with every column of telemetry_columns(), then the rows in time
+// order, in the same form as export_trial_csv's telemetry.csv (an import reads it back). Written whole
+// or not at all. Returns the number of rows written.
+std::size_t export_telemetry_csv(const TrialStore& store, std::int64_t trial_id, TimeRange range,
+                                 const std::string& path);
+
 // The campaign's trials with cell, status, counters and current labels; per-cell outcome counts per
 // label source; and each prediction with what the store proves about it. Pretty-printed JSON.
 std::string campaign_summary_json(const TrialStore& store, const std::string& campaign);
