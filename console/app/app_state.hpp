@@ -27,6 +27,7 @@ struct PanelView {
 struct FrameReport {
   std::map<std::string, plot::Transform> plots;  // panel id (+ "/lane" for sub-plots) -> transform
   std::map<std::string, plot::Rect> panels;      // panel id -> its whole rectangle
+  std::map<std::string, plot::Rect> images;      // panel id -> where its image was drawn (the ROI)
   int frame = 0;
 };
 

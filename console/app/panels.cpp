@@ -22,6 +22,8 @@ constexpr plot::Color kPitchDeepColor = rgb(255, 160, 0);
 constexpr plot::Color kMarginColor = rgb(200, 120, 255);
 constexpr plot::Color kContactColor = rgb(255, 255, 255);
 constexpr plot::Color kDwellShade = rgb(90, 200, 90, 45);
+// The detected tape line over the ROI image (pure green: distinct from the image's grey floor and dark tape).
+constexpr ImU32 kRoiLineColor = IM_COL32(0, 255, 0, 255);
 
 // Applies what the user did to a plot as actions (the same functions a script calls).
 void apply(AppState& s, const std::string& panel, const plot::PlotInput& in) {
@@ -190,6 +192,24 @@ void draw_channels(PanelContext& c, const PanelSpec& p, float h) {
   finish(c, p);
 }
 
+// The line the pipeline detects in this frame (RoiLine), over the image at `origin` drawn `scale`
+// screen pixels per image pixel; its status in the image's corner.
+void draw_roi_line(const RoiImage& img, ImVec2 origin, float scale) {
+  const RoiLine& l = img.line;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const auto at = [&](double v) {
+    return ImVec2(origin.x + static_cast<float>((l.u_at(v) + 0.5) * scale), origin.y + static_cast<float>(v * scale));
+  };
+  if (l.valid) {
+    dl->AddLine(at(l.roi_first_row), at(l.roi_last_row), kRoiLineColor, 2.0f);
+    const ImVec2 p = at(l.lookahead_v_px);
+    dl->AddCircleFilled(p, 4.0f, kRoiLineColor);
+  }
+  const std::string text = l.valid ? fmt::format("line: offset {:+.2f}, slope {:+.2f}", l.offset, l.slope)
+                                   : fmt::format("line: {}", l.status.empty() ? "not run" : l.status);
+  dl->AddText(ImVec2(origin.x + 4, origin.y + 2), l.valid ? kRoiLineColor : IM_COL32(255, 160, 0, 255), text.c_str());
+}
+
 void draw_roi(PanelContext& c, const PanelSpec& p, float w, float h) {
   ImGui::TextUnformatted(p.title.empty() ? "Camera ROI at cursor A" : p.title.c_str());
   TrialData const& d = *c.data;
@@ -214,6 +234,9 @@ void draw_roi(PanelContext& c, const PanelSpec& p, float w, float h) {
   const float avail_h = h - ImGui::GetTextLineHeightWithSpacing() - 4;
   const float scale = std::min(w / img->width, avail_h / img->height);
   ImGui::Image(tex, ImVec2(img->width * scale, img->height * scale));
+  const ImVec2 at = ImGui::GetItemRectMin();
+  c.s.report.images[p.id] = plot::Rect{at.x, at.y, img->width * scale, img->height * scale};
+  draw_roi_line(*img, at, scale);
 }
 
 void draw_events(PanelContext& c, const PanelSpec& p, float h) {

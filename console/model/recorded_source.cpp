@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 #include <thread>
 
+#include "agent/nav/line/line_detect.hpp"
 #include "console/model/trial_source.hpp"
 #include "db/schema/trace_columns.hpp"
 #include "db/store/trial_store.hpp"
@@ -125,6 +126,38 @@ bool load_chunks(StreamColumns& dst, std::span<const db::TraceColumn<Sample>> co
   return had;
 }
 
+// The recorded ROI frame is rows [first, last) of the camera image (agent/loop/lockstep.cpp crops
+// it with line_roi_rows). The pipeline is run on it as the agent ran it: the crop is put back at its
+// rows of a full-height image (the camera height is the one whose ROI has the crop's height), so the
+// same rows are read; the result is given in the crop's own pixels. The drawn line is this detection
+// and not the recorded line_offset_m/line_slope: those are normalised and steering values of a loop
+// iteration, not the frame's pixel geometry, and the loop and camera rates differ.
+RoiLine detect_on_crop(const cv::Mat& bgr, const LinePipelineParams& lp) {
+  RoiLine out;
+  int height = 0, r0 = 0;
+  for (int h = bgr.rows; h <= 16 * bgr.rows && height == 0; ++h) {
+    const auto [a, b] = line_roi_rows(h, lp);
+    if (b - a == bgr.rows) height = h, r0 = a;
+  }
+  if (height == 0) {
+    out.status = "the frame's height fits no camera image's region of interest";
+    return out;
+  }
+  cv::Mat full(height, bgr.cols, CV_8UC1, cv::Scalar(255));
+  cv::Mat band = full.rowRange(r0, r0 + bgr.rows);
+  cv::cvtColor(bgr, band, cv::COLOR_BGR2GRAY);
+  const LineMeasurement m = detect_line(full, lp);
+  out.valid = m.valid;
+  out.status = to_string(m.status);
+  out.lookahead_u_px = m.lookahead_u_px;
+  out.lookahead_v_px = m.lookahead_v_px - r0;
+  out.slope = m.slope;
+  out.roi_first_row = 0;
+  out.roi_last_row = bgr.rows;
+  out.offset = m.offset;
+  return out;
+}
+
 class RecordedSource final : public TrialSource {
  public:
   RecordedSource(const std::string& db_path, std::int64_t id) : t0_(Clock::now()) {
@@ -208,6 +241,7 @@ const RoiImage* RecordedSource::frame_at(double t_s) {
   out.width = rgba.cols;
   out.height = rgba.rows;
   out.rgba.assign(rgba.data, rgba.data + rgba.total() * rgba.elemSize());
+  if (d_.context.line_pipeline) out.line = detect_on_crop(img, *d_.context.line_pipeline);
   image_ = std::move(out);
   return &*image_;
 }

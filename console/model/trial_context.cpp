@@ -95,6 +95,7 @@ TrialContext trial_context(const db::TrialInfo& info) {
   c.corridor_threshold_m = p.obstacle.corridor_threshold_m;
   c.footprint_length_m = p.avoidance.footprint_length_m;
   c.footprint_width_m = p.avoidance.footprint_width_m;
+  c.line_pipeline = std::make_shared<const LinePipelineParams>(p.line_pipeline);
   const std::string course_file = o.course_file.empty() ? default_course_file() : o.course_file;
   try {
     const std::string name = info.course_name.empty() ? info.kind : info.course_name;

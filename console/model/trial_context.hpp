@@ -2,12 +2,17 @@
 // (resolved from the trial's recorded configuration, not literals), the trial-time sub-state names,
 // and the course it ran on. Built once when a trial is opened.
 #pragma once
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "db/store/records.hpp"
 #include "shared/course/course.hpp"
+
+namespace s2d {
+struct LinePipelineParams;  // agent/nav/line/line_detect.hpp (kept out: it includes OpenCV)
+}
 
 namespace s2d::console {
 
@@ -26,6 +31,8 @@ struct TrialContext {
   std::optional<Course> course;       // the trial kind's course
   double footprint_length_m = 0;      // the robot's standing footprint (avoidance parameters)
   double footprint_width_m = 0;
+  // the line pipeline as this trial ran it: the ROI panel runs it on each decoded frame
+  std::shared_ptr<const LinePipelineParams> line_pipeline;
   std::vector<std::string> notes;     // how the values were found (defaults used, files missing)
 };
 

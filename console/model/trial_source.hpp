@@ -18,11 +18,27 @@
 namespace s2d::console {
 
 // A decoded ROI image (RGBA8, row-major), with the index of the frame it came from.
+// The line pipeline (agent/nav/line) run on a decoded ROI frame with the trial's own parameters, in
+// the frame's pixels (row 0 = the frame's top): the fit u = lookahead_u_px + slope * (v -
+// lookahead_v_px) over the rows the pipeline reads.
+struct RoiLine {
+  bool valid = false;         // the pipeline accepted the fit
+  std::string status;         // its LineStatus, e.g. "ok", "too_few_rows"
+  double lookahead_u_px = 0;  // tape column at the look-ahead row
+  double lookahead_v_px = 0;  // the look-ahead row
+  double slope = 0;           // du/dv, px/px
+  int roi_first_row = 0;      // rows [first, last) of the frame the fit spans
+  int roi_last_row = 0;
+  double offset = 0;          // normalised offset at the look-ahead row (+ left), as the agent saw it
+  double u_at(double v_px) const { return lookahead_u_px + slope * (v_px - lookahead_v_px); }
+};
+
 struct RoiImage {
   std::size_t index = 0;
   double t_s = 0;
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgba;
+  RoiLine line;  // detected on this frame
 };
 
 // Everything the panels draw for one trial. Streams publish rows as they load; the small parts

@@ -180,3 +180,65 @@ TEST_F(Screenshot, ScriptScreenshotsAndBadValuesOnTheCommandLine) {
 
 }  // namespace
 }  // namespace s2d::console
+
+namespace s2d::console {
+namespace {
+
+// The ROI panel runs the line pipeline on the decoded frame and draws the fit: the green line is at
+// the columns the fit predicts through the image's own scale, and it lies on the dark tape.
+TEST(RoiLine, TheDetectedLineIsDrawnWhereTheFitSaysOnTheTape) {
+  test::ScratchDir dir;
+  const std::string db = dir.file("line.sqlite");
+  const auto trial = test::record_lockstep_trial(db, "line", 3, "settle", true);
+  AppState s = open_app(db, default_layout_dir());
+  select_trial(s, trial.id);
+  wait_loaded(s);
+  set_layout(s, "line");
+  set_cursor(s, 3.0);  // on the straight between the first two corners
+  const RoiImage* img = s.source->frame_at(3.0);
+  ASSERT_NE(img, nullptr);
+  ASSERT_TRUE(img->line.valid) << img->line.status;
+  // On the decoded image: the fit's column is darker than the floor either side of it.
+  const auto gray = [&](int x, int y) {
+    const auto* q = &img->rgba[(static_cast<std::size_t>(y) * img->width + x) * 4];
+    return (q[0] + q[1] + q[2]) / 3;
+  };
+  const int v = img->height / 2, u = static_cast<int>(std::lround(img->line.u_at(v)));
+  ASSERT_GT(u, 40);
+  ASSERT_LT(u, img->width - 40);
+  // The dark run (gray < 100) on that row: the fit's column is its centre within 3 px.
+  int begin = -1, end = -1;
+  for (int x = 0; x < img->width; ++x) {
+    if (gray(x, v) < 100) {
+      if (begin < 0) begin = x;
+      end = x + 1;
+    }
+  }
+  ASSERT_GE(begin, 0);
+  EXPECT_GT(end - begin, 20);
+  EXPECT_NEAR(u, (begin + end) / 2.0, 3.0) << "tape run " << begin << ".." << end;
+  HeadlessRenderer r(1600, 900);
+  for (int i = 0; i < 3; ++i) r.frame(s);
+  const Pixels p = r.pixels();
+  ASSERT_TRUE(s.report.images.count("roi"));
+  const plot::Rect R = s.report.images.at("roi");
+  const float scale = R.w / img->width;
+  constexpr Rgb kLine{0, 255, 0};  // console/app/panels.cpp kRoiLineColor
+  int hits = 0, rows = 0;
+  for (int k = 1; k < 10; ++k) {
+    const double iv = img->height * (0.35 + 0.06 * k);  // below the status text
+    const int y = static_cast<int>(R.y + iv * scale);
+    const int x = static_cast<int>(R.x + (img->line.u_at(iv) + 0.5) * scale);
+    bool hit = false;
+    for (int dx = -1; dx <= 1; ++dx) hit = hit || px(p, x + dx, y) == kLine;
+    hits += hit;
+    ++rows;
+    // 12 px to either side is image, not the line
+    EXPECT_NE(px(p, x - 12, y), kLine);
+    EXPECT_NE(px(p, x + 12, y), kLine);
+  }
+  EXPECT_EQ(hits, rows);
+}
+
+}  // namespace
+}  // namespace s2d::console
