@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "console/app/layout.hpp"
+#include "console/model/overlay.hpp"
 #include "console/model/trial_index.hpp"
 #include "console/model/trial_source.hpp"
 #include "console/plot/transform.hpp"
@@ -54,6 +55,8 @@ struct AppState {
   std::optional<double> cursor_t;       // cursor A, trial time s (readouts hold the last sample)
   std::optional<double> cursor2_t;      // cursor B
   std::map<std::string, PanelView> panels;
+
+  std::optional<Overlay> overlay;  // the browser's trials aligned on an event (overlay_actions.hpp)
 
   std::string status;  // the last action's message (errors in red)
   bool status_error = false;

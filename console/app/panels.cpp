@@ -275,10 +275,15 @@ void draw_events(PanelContext& c, const PanelSpec& p, float h) {
 }  // namespace
 
 void draw_map(PanelContext& c, const PanelSpec& p, float w, float h);  // map_panel.cpp
+void draw_overlay(PanelContext& c, const PanelSpec& p, float h);       // overlay_panel.cpp
 
 void draw_panel(PanelContext& c, const PanelSpec& p, float width, float height) {
   const ImVec2 pos = ImGui::GetCursorScreenPos();
   c.s.report.panels[p.id] = plot::Rect{pos.x, pos.y, width, height};
+  if (p.kind == PanelKind::overlay) {  // many trials: needs none open
+    draw_overlay(c, p, height);
+    return;
+  }
   if (!c.data) {
     ImGui::TextDisabled("%s: no trial open (pick one in the browser)", p.id.c_str());
     return;
@@ -294,6 +299,7 @@ void draw_panel(PanelContext& c, const PanelSpec& p, float width, float height) 
     case PanelKind::roi: draw_roi(c, p, width, height); break;
     case PanelKind::map: draw_map(c, p, width, height); break;
     case PanelKind::events: draw_events(c, p, height); break;
+    case PanelKind::overlay: break;  // drawn above
   }
 }
 

@@ -10,6 +10,7 @@
 
 #include "console/app/actions.hpp"
 #include "console/app/export_actions.hpp"
+#include "console/app/overlay_actions.hpp"
 #include "shared/core/error.hpp"
 
 namespace s2d::console {
@@ -38,6 +39,7 @@ const std::map<std::string, VerbRule>& rules() {
       {"screenshot", {{}, {}, true}},
       {"export-csv", {{}, {}, true}},
       {"backup", {{}, {}, true}},
+      {"overlay", {{"channel", "align"}, {"by", "t0", "t1"}}},
       {"wait", {{}, {}}},
       {"quit", {{}, {}}},
   };
@@ -89,6 +91,9 @@ void check_values(const ScriptStep& s) {
       throw ConfigError(fmt::format("{}: by: unknown sort key '{}' ({})", w, v, keys));
     }
   }
+  if (s.verb == "overlay" && s.args.count("t0") && s.args.count("t1") &&
+      !(number(w, "t1", s.args.at("t1")) > number(w, "t0", s.args.at("t0"))))
+    throw ConfigError(fmt::format("{}: t1: must be greater than t0", w));
   if (s.verb == "zoom" && !(number(w, "t1", s.args.at("t1")) > number(w, "t0", s.args.at("t0"))))
     throw ConfigError(fmt::format("{}: t1: must be greater than t0", w));
   if (s.verb == "cursor2" && s.word.empty() == !s.args.count("t"))
@@ -207,6 +212,11 @@ void run_step(AppState& s, const ScriptStep& st, const ScriptRunner::Screenshot&
       wait_loaded(s);
       export_visible_csv(s, st.word);
     } else if (st.verb == "backup") backup_store_copy(s, st.word);
+    else if (st.verb == "overlay") {
+      const auto opt = [&](const char* k) { return st.args.count(k) ? std::optional<double>(num(k)) : std::nullopt; };
+      show_overlay(s, st.args.at("channel"), st.args.at("align"), st.args.count("by") ? st.args.at("by") : "cadence",
+                   opt("t0"), opt("t1"));
+    }
     else if (st.verb == "wait") wait_loaded(s);
     else if (st.verb == "quit") quit(s);
   } catch (const ConfigError& e) {

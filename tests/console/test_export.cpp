@@ -47,7 +47,10 @@ TEST(Export, ScriptWritesTheVisibleRangeAsCsvAndABackup) {
   const auto lines = lines_of(csv);
   ASSERT_FALSE(lines.empty());
   std::string header;
-  for (const auto& c : db::telemetry_columns()) header += (header.empty() ? "" : ",") + std::string(c.name);
+  for (const auto& c : db::telemetry_columns()) {
+    if (!header.empty()) header += ',';
+    header += c.name;
+  }
   EXPECT_EQ(lines[0], header);
   // Exactly the rows with 2 <= t_s <= 4.5, first and last times as written by the store's export.
   const auto store = db::TrialStore::open(db, db::TrialStore::Access::read_only);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <opencv2/imgcodecs.hpp>
@@ -12,6 +13,10 @@
 
 #include "console/app/actions.hpp"
 #include "console/app/gl_render.hpp"
+#include "console/app/overlay_actions.hpp"
+#include "console/plot/plot.hpp"
+#include "console/app/script.hpp"
+#include "shared/core/error.hpp"
 #include "console_fixture.hpp"
 
 namespace s2d::console {
@@ -238,6 +243,58 @@ TEST(RoiLine, TheDetectedLineIsDrawnWhereTheFitSaysOnTheTape) {
     EXPECT_NE(px(p, x + 12, y), kLine);
   }
   EXPECT_EQ(hits, rows);
+}
+
+}  // namespace
+}  // namespace s2d::console
+
+namespace s2d::console {
+namespace {
+
+// The overlay: stair trials of both cadences aligned on their arrival. Every trace's value at its
+// arrival (t = 0, zero-order hold) is drawn, in its condition's colour, at the column and row the
+// plot's own transform gives for (0, value).
+TEST(Overlay, EveryTraceCrossesTZeroAtItsArrivalValue) {
+  test::ScratchDir dir;
+  const std::string db = dir.file("stairs.sqlite");
+  test::record_lockstep_trial(db, "stair", 2, "settle");
+  test::record_lockstep_trial(db, "stair", 3, "continuous");
+  test::record_lockstep_trial(db, "stair", 4, "settle");
+  AppState s = open_app(db, default_layout_dir());
+  ScriptRunner run(parse_script("at 0 filter kind=stair\n"
+                                "at 0 layout overlay\n"
+                                "at 0 overlay channel=imu_pitch_deg align=arrival by=cadence t0=-3 t1=3\n",
+                                "o.actions"));
+  run.run_due(s, 1, [](const std::string&) {});
+  ASSERT_TRUE(s.overlay);
+  const Overlay& o = *s.overlay;
+  ASSERT_EQ(o.traces.size(), 3u) << s.status;
+  EXPECT_EQ(o.conditions, (std::vector<std::string>{"continuous", "settle"}));
+  EXPECT_THROW(show_overlay(s, "upper_state", "arrival", "cadence"), ConfigError);  // not a real column
+  EXPECT_THROW(show_overlay(s, "imu_pitch_deg", "no_such_event", "cadence"), ConfigError);
+  EXPECT_THROW(show_overlay(s, "imu_pitch_deg", "arrival", "colour"), ConfigError);
+
+  HeadlessRenderer r(1600, 900);
+  for (int i = 0; i < 3; ++i) r.frame(s);
+  const Pixels p = r.pixels();
+  ASSERT_TRUE(s.report.plots.count("overlay"));
+  const plot::Transform& T = s.report.plots.at("overlay");
+  EXPECT_DOUBLE_EQ(T.x.min, -3);
+  EXPECT_DOUBLE_EQ(T.x.max, 3);
+  const int x0 = T.x_col(0.0);
+  for (const auto& t : o.traces) {
+    // zero-order hold at t = 0: the last sample at or before the event
+    const auto it = std::upper_bound(t.t_s.begin(), t.t_s.end(), 0.0);
+    ASSERT_NE(it, t.t_s.begin());
+    const double v = t.value[static_cast<std::size_t>(it - t.t_s.begin() - 1)];
+    const plot::Color c = plot::palette(t.group);
+    const Rgb want{static_cast<int>(c & 0xff), static_cast<int>((c >> 8) & 0xff), static_cast<int>((c >> 16) & 0xff)};
+    const int y = T.y_row(v);
+    bool hit = false;
+    for (int dx = -2; dx <= 2; ++dx)
+      for (int dy = -3; dy <= 3; ++dy) hit = hit || px(p, x0 + dx, y + dy) == want;
+    EXPECT_TRUE(hit) << "trial " << t.trial_id << " (" << t.condition << ") at (" << x0 << ", " << y << ")";
+  }
 }
 
 }  // namespace
