@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <opencv2/imgcodecs.hpp>
@@ -12,6 +13,10 @@
 
 #include "console/app/actions.hpp"
 #include "console/app/gl_render.hpp"
+#include "console/app/overlay_actions.hpp"
+#include "console/plot/plot.hpp"
+#include "console/app/script.hpp"
+#include "shared/core/error.hpp"
 #include "console_fixture.hpp"
 
 namespace s2d::console {
@@ -176,6 +181,120 @@ TEST_F(Screenshot, ScriptScreenshotsAndBadValuesOnTheCommandLine) {
     std::fclose(f);
   }
   refused(fmt::format("--db {} --headless --actions {}", db_, script), "demo.actions:2: estop: needs --domain");
+}
+
+}  // namespace
+}  // namespace s2d::console
+
+namespace s2d::console {
+namespace {
+
+// The ROI panel runs the line pipeline on the decoded frame and draws the fit: the green line is at
+// the columns the fit predicts through the image's own scale, and it lies on the dark tape.
+TEST(RoiLine, TheDetectedLineIsDrawnWhereTheFitSaysOnTheTape) {
+  test::ScratchDir dir;
+  const std::string db = dir.file("line.sqlite");
+  const auto trial = test::record_lockstep_trial(db, "line", 3, "settle", true);
+  AppState s = open_app(db, default_layout_dir());
+  select_trial(s, trial.id);
+  wait_loaded(s);
+  set_layout(s, "line");
+  set_cursor(s, 3.0);  // on the straight between the first two corners
+  const RoiImage* img = s.source->frame_at(3.0);
+  ASSERT_NE(img, nullptr);
+  ASSERT_TRUE(img->line.valid) << img->line.status;
+  // On the decoded image: the fit's column is darker than the floor either side of it.
+  const auto gray = [&](int x, int y) {
+    const auto* q = &img->rgba[(static_cast<std::size_t>(y) * img->width + x) * 4];
+    return (q[0] + q[1] + q[2]) / 3;
+  };
+  const int v = img->height / 2, u = static_cast<int>(std::lround(img->line.u_at(v)));
+  ASSERT_GT(u, 40);
+  ASSERT_LT(u, img->width - 40);
+  // The dark run (gray < 100) on that row: the fit's column is its centre within 3 px.
+  int begin = -1, end = -1;
+  for (int x = 0; x < img->width; ++x) {
+    if (gray(x, v) < 100) {
+      if (begin < 0) begin = x;
+      end = x + 1;
+    }
+  }
+  ASSERT_GE(begin, 0);
+  EXPECT_GT(end - begin, 20);
+  EXPECT_NEAR(u, (begin + end) / 2.0, 3.0) << "tape run " << begin << ".." << end;
+  HeadlessRenderer r(1600, 900);
+  for (int i = 0; i < 3; ++i) r.frame(s);
+  const Pixels p = r.pixels();
+  ASSERT_TRUE(s.report.images.count("roi"));
+  const plot::Rect R = s.report.images.at("roi");
+  const float scale = R.w / img->width;
+  constexpr Rgb kLine{0, 255, 0};  // console/app/panels.cpp kRoiLineColor
+  int hits = 0, rows = 0;
+  for (int k = 1; k < 10; ++k) {
+    const double iv = img->height * (0.35 + 0.06 * k);  // below the status text
+    const int y = static_cast<int>(R.y + iv * scale);
+    const int x = static_cast<int>(R.x + (img->line.u_at(iv) + 0.5) * scale);
+    bool hit = false;
+    for (int dx = -1; dx <= 1; ++dx) hit = hit || px(p, x + dx, y) == kLine;
+    hits += hit;
+    ++rows;
+    // 12 px to either side is image, not the line
+    EXPECT_NE(px(p, x - 12, y), kLine);
+    EXPECT_NE(px(p, x + 12, y), kLine);
+  }
+  EXPECT_EQ(hits, rows);
+}
+
+}  // namespace
+}  // namespace s2d::console
+
+namespace s2d::console {
+namespace {
+
+// The overlay: stair trials of both cadences aligned on their arrival. Every trace's value at its
+// arrival (t = 0, zero-order hold) is drawn, in its condition's colour, at the column and row the
+// plot's own transform gives for (0, value).
+TEST(Overlay, EveryTraceCrossesTZeroAtItsArrivalValue) {
+  test::ScratchDir dir;
+  const std::string db = dir.file("stairs.sqlite");
+  test::record_lockstep_trial(db, "stair", 2, "settle");
+  test::record_lockstep_trial(db, "stair", 3, "continuous");
+  test::record_lockstep_trial(db, "stair", 4, "settle");
+  AppState s = open_app(db, default_layout_dir());
+  ScriptRunner run(parse_script("at 0 filter kind=stair\n"
+                                "at 0 layout overlay\n"
+                                "at 0 overlay channel=imu_pitch_deg align=arrival by=cadence t0=-3 t1=3\n",
+                                "o.actions"));
+  run.run_due(s, 1, [](const std::string&) {});
+  ASSERT_TRUE(s.overlay);
+  const Overlay& o = *s.overlay;
+  ASSERT_EQ(o.traces.size(), 3u) << s.status;
+  EXPECT_EQ(o.conditions, (std::vector<std::string>{"continuous", "settle"}));
+  EXPECT_THROW(show_overlay(s, "upper_state", "arrival", "cadence"), ConfigError);  // not a real column
+  EXPECT_THROW(show_overlay(s, "imu_pitch_deg", "no_such_event", "cadence"), ConfigError);
+  EXPECT_THROW(show_overlay(s, "imu_pitch_deg", "arrival", "colour"), ConfigError);
+
+  HeadlessRenderer r(1600, 900);
+  for (int i = 0; i < 3; ++i) r.frame(s);
+  const Pixels p = r.pixels();
+  ASSERT_TRUE(s.report.plots.count("overlay"));
+  const plot::Transform& T = s.report.plots.at("overlay");
+  EXPECT_DOUBLE_EQ(T.x.min, -3);
+  EXPECT_DOUBLE_EQ(T.x.max, 3);
+  const int x0 = T.x_col(0.0);
+  for (const auto& t : o.traces) {
+    // zero-order hold at t = 0: the last sample at or before the event
+    const auto it = std::upper_bound(t.t_s.begin(), t.t_s.end(), 0.0);
+    ASSERT_NE(it, t.t_s.begin());
+    const double v = t.value[static_cast<std::size_t>(it - t.t_s.begin() - 1)];
+    const plot::Color c = plot::palette(t.group);
+    const Rgb want{static_cast<int>(c & 0xff), static_cast<int>((c >> 8) & 0xff), static_cast<int>((c >> 16) & 0xff)};
+    const int y = T.y_row(v);
+    bool hit = false;
+    for (int dx = -2; dx <= 2; ++dx)
+      for (int dy = -3; dy <= 3; ++dy) hit = hit || px(p, x0 + dx, y + dy) == want;
+    EXPECT_TRUE(hit) << "trial " << t.trial_id << " (" << t.condition << ") at (" << x0 << ", " << y << ")";
+  }
 }
 
 }  // namespace
