@@ -144,7 +144,7 @@ void AgentServer::start_trial(const msg::TrialCommandWire& c) {
   const std::uint64_t uid = static_cast<std::uint64_t>(dds::wall_clock_ns() / 1000);
   safety::take_lease(lease_, c.console_id, c.command_seq, now);
   trial_uid_ = uid;
-  trial_kind_ = req.options.kind;
+  trial_kind_ = to_string(req.options.kind);
   publish(EventKind::accepted, fmt::format("trial {} accepted", uid), uid, c.console_id, c.command_seq);
 
   robot::TrialSetup setup{req.options.kind, req.options.seed, req.params.line_pipeline};
@@ -183,7 +183,7 @@ void AgentServer::start_trial(const msg::TrialCommandWire& c) {
   cfg.safety = o_.safety;
   trial_rate_hz_ = req.params.loop.rate_hz;
   publish(EventKind::started,
-          fmt::format("trial {} started: {} seed {} at {} Hz", uid, cfg.kind, cfg.seed, trial_rate_hz_), uid,
+          fmt::format("trial {} started: {} seed {} at {} Hz", uid, to_string(cfg.kind), cfg.seed, trial_rate_hz_), uid,
           c.console_id, c.command_seq, 0.0, runtime::accepted_config_json(req, uid, backend_.name()));
   trial_ = std::make_unique<runtime::RealtimeTrial>(backend_, std::move(cfg), sink_, controls_);
   trial_->take_window();

@@ -15,7 +15,7 @@ namespace s2d::agent {
 
 int run_bench_loop(robot::RobotBackend& backend, runtime::RuntimeSink& sink,
                    const runtime::AgentTrialDefaults& d, const BenchLoopOptions& o) {
-  nlohmann::json cfg{{"kind", o.kind}, {"seed", 1}, {"rate_hz", o.rate_hz}, {"max_duration_s", o.seconds}};
+  nlohmann::json cfg{{"kind", to_string(o.kind)}, {"seed", 1}, {"rate_hz", o.rate_hz}, {"max_duration_s", o.seconds}};
   const runtime::TrialRequest req = runtime::parse_trial_request(cfg.dump(), d);
   backend.prepare_trial({req.options.kind, req.options.seed, req.params.line_pipeline});
   while (backend.snapshot().rx.lowstate_rx_s < 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
@@ -52,7 +52,7 @@ int run_bench_loop(robot::RobotBackend& backend, runtime::RuntimeSink& sink,
   const auto late =
       std::count_if(periods.begin(), periods.end(), [&](double p) { return p > 1.5 * target_period; });
   nlohmann::json j;
-  j["kind"] = o.kind;
+  j["kind"] = to_string(o.kind);
   j["rate_target_hz"] = o.rate_hz;
   j["rate_achieved_hz"] = achieved;
   j["iterations"] = tel.size();

@@ -11,7 +11,7 @@ namespace s2d::agent {
 
 struct BenchLoopOptions {
   double seconds = 20.0;
-  std::string kind = "e2e";  // a kind that follows the line, so the camera pipeline runs
+  TrialKind kind = TrialKind::e2e;  // a kind that follows the line, so the camera pipeline runs
   double rate_hz = 500.0;
 };
 

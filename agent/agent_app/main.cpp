@@ -15,6 +15,7 @@
 #include "agent/agent_app/agent_server.hpp"
 #include "agent/agent_app/bench_loop.hpp"
 #include "agent/robot/sim/sim_backend.hpp"
+#include "agent/trial/trial_options.hpp"
 #include "shared/core/error.hpp"
 #ifdef S2D_HAVE_GO2
 #include "agent/robot/go2/go2_backend.hpp"
@@ -136,7 +137,7 @@ int run(Cli& c, const CLI::App& app) {
     s2d::agent::DdsSink sink(w);
     s2d::agent::BenchLoopOptions bo;
     bo.seconds = c.bench_seconds;
-    bo.kind = c.bench_kind;
+    bo.kind = s2d::trial::trial_kind(c.bench_kind);
     bo.rate_hz = app.count("--loop-rate-hz") ? c.loop_rate_hz : 500.0;
     return s2d::agent::run_bench_loop(*backend, sink, o.trial_defaults, bo);
   }

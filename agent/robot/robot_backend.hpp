@@ -15,6 +15,7 @@
 #include "agent/safety/sample_checks.hpp"
 #include "shared/robot/robot_io.hpp"
 #include "shared/trace/trace.hpp"
+#include "shared/trace/trial_kind.hpp"
 
 namespace s2d::robot {
 
@@ -42,7 +43,7 @@ struct CameraFrame {
 
 // What the sim backend needs to set up a trial (ignored by a real robot: it is where it is).
 struct TrialSetup {
-  std::string kind;  // e2e | line | corridor | stair = the course name
+  TrialKind kind = TrialKind::stair;  // also the course name
   std::uint64_t seed = 1;
   std::optional<LinePipelineParams> line_pipeline;  // the pipeline that will read the images: a renderer
                                                     // may fill only its region of interest

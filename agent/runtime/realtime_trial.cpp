@@ -18,7 +18,7 @@ RealtimeTrial::RealtimeTrial(robot::RobotBackend& backend, RealtimeTrialConfig c
                              ControlInputs& controls)
     : backend_(backend), cfg_(std::move(config)), sink_(sink), controls_(controls) {
   if (!(cfg_.params.loop.rate_hz > 0)) throw std::invalid_argument("loop rate must be > 0");
-  record_.kind = trial::trial_kind(cfg_.kind);  // ConfigError naming the kinds if unknown
+  record_.kind = cfg_.kind;
   record_.seed = cfg_.seed;
 }
 

@@ -19,12 +19,13 @@
 #include "agent/runtime/runtime_sink.hpp"
 #include "agent/safety/safety_params.hpp"
 #include "shared/course/course.hpp"
+#include "shared/trace/trial_kind.hpp"
 
 namespace s2d::runtime {
 
 struct RealtimeTrialConfig {
   std::uint64_t trial_uid = 1;
-  std::string kind;  // e2e | line | corridor | stair
+  TrialKind kind = TrialKind::stair;
   std::uint64_t seed = 1;
   nav::NavParams params;          // resolved; params.loop.rate_hz is the imposed rate
   Course course;                  // its route is the task chain

@@ -18,7 +18,7 @@ TrialRequest parse_trial_request(const std::string& text, const AgentTrialDefaul
       {"kind", "seed", "cadence", "rate_hz", "speed_mps", "margin_deg", "maneuver", "set", "max_duration_s"});
   TrialRequest r;
   trial::TrialOptions& t = r.options;
-  t.kind = o.one_of("kind", trial::trial_kinds());
+  t.kind = trial::trial_kind(o.one_of("kind", trial::trial_kinds()));
   const auto& seed = o.raw("seed");
   if (!seed.is_number_integer() ||
       (seed.is_number_integer() && !seed.is_number_unsigned() && seed.get<std::int64_t>() < 0))
@@ -39,7 +39,7 @@ TrialRequest parse_trial_request(const std::string& text, const AgentTrialDefaul
   t.course_file = d.course_file.empty() ? default_course_file() : d.course_file;
   t.robot_file = d.robot_file.empty() ? sim::default_robot_file() : d.robot_file;
   r.params = trial::resolve_params(t);
-  r.course = load_course(t.course_file, t.kind);
+  r.course = load_course(t.course_file, to_string(t.kind));
   return r;
 }
 

@@ -64,7 +64,7 @@ class SimNode {
  public:
   SimNode(const SimDdsOptions& o)
       : o_(o),
-        model_(sim::load_sim_model(o.course_file, o.course, o.robot_file)),
+        model_(sim::load_sim_model(o.course_file, to_string(o.course), o.robot_file)),
         pp_(o.domain),
         lowstate_{
             {pp_, unitree_go_msg_dds__LowState__desc, dds::topics::kLowState, dds::topics::robot_state_qos()},
@@ -103,7 +103,7 @@ class SimNode {
     std::int64_t k = 0;
     double last_sport_stamp = -1.0, last_range_stamp = -1.0;
     std::fprintf(stdout, "s2d-sim: ready on domain %d, course %s, seed %llu, time scale %g\n", o_.domain,
-                 o_.course.c_str(), static_cast<unsigned long long>(o_.seed), o_.time_scale);
+                 to_string(o_.course), static_cast<unsigned long long>(o_.seed), o_.time_scale);
     std::fflush(stdout);
     while (!stop.load(std::memory_order_relaxed)) {
       if (o_.duration_s >= 0 && state_.t_s >= o_.duration_s - 1e-9) break;

@@ -96,11 +96,11 @@ SimDdsOptions parse_sim_dds_options(int argc, char** argv) {
   o.robot_file = sim::default_robot_file();
   std::vector<std::string> drops, freezes;
   std::string nan_ranges_text;
-  std::string domain_text = "1", seed_text = "1";
+  std::string domain_text = "1", seed_text = "1", course_text = "stair";
 
   CLI::App app{
       "s2d-sim: the simulated Go2 on DDS (Unitree's topics and sport/videohub services), in real time"};
-  app.add_option("--course", o.course, "Course: e2e | line | corridor | stair (default stair)");
+  app.add_option("--course", course_text, "Course: e2e | line | corridor | stair (default stair)");
   app.add_option("--course-file", o.course_file,
                  "Course description (default: the shipped assets/course.json)");
   app.add_option("--robot", o.robot_file, "Robot description (default: the shipped assets/robot.json)");
@@ -124,8 +124,10 @@ SimDdsOptions parse_sim_dds_options(int argc, char** argv) {
     throw UsageError(fmt::format("{} (see --help)", e.what()));
   }
 
-  if (!parse_trial_kind(o.course))
-    throw UsageError(fmt::format("--course {}: use {}", o.course, fmt::join(kTrialKindNames.names(), " | ")));
+  if (const auto k = parse_trial_kind(course_text))
+    o.course = *k;
+  else
+    throw UsageError(fmt::format("--course {}: use {}", course_text, fmt::join(kTrialKindNames.names(), " | ")));
   require_file("--course-file", o.course_file);
   require_file("--robot", o.robot_file);
   {

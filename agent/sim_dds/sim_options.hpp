@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "shared/trace/trial_kind.hpp"
+
 namespace s2d::sim_dds {
 
 // A bad command-line value: main prints the one-line message and exits 2.
@@ -29,7 +31,7 @@ struct FreezeFault {
 };
 
 struct SimDdsOptions {
-  std::string course = "stair";  // e2e | line | corridor | stair
+  TrialKind course = TrialKind::stair;
   std::string course_file;       // default: the shipped assets/course.json
   std::string robot_file;        // default: the shipped assets/robot.json
   std::uint64_t seed = 1;

@@ -29,7 +29,7 @@ void advance(const SimWorld& w, sim::SimState& s, double t, Log& log) {
 }  // namespace
 
 TrialRecord run_lockstep_trial(const SimWorld& w, const nav::NavParams& params, const LockstepOptions& o,
-                               const std::string& kind) {
+                               TrialKind kind) {
   TrialRun run(kind, o.seed, params, w.sim.course, {o.max_duration_s, o.post_roll_s});
   const nav::NavParams& p = run.params();
   sim::SimState s = sim::init_state(w.sim, o.seed);

@@ -23,6 +23,6 @@ struct LockstepOptions {
 };
 
 TrialRecord run_lockstep_trial(const SimWorld& world, const nav::NavParams& params, const LockstepOptions& options,
-                               const std::string& kind);
+                               TrialKind kind);
 
 }  // namespace s2d::trial

@@ -21,7 +21,6 @@ TrialKind trial_kind(const std::string& name) {
 }
 
 nav::NavParams resolve_params(const TrialOptions& o) {
-  trial_kind(o.kind);  // validated
   std::vector<std::string> settings;
   if (o.cadence) settings.push_back("stair.cadence=\"" + *o.cadence + "\"");
   if (o.rate_hz) settings.push_back(fmt::format("loop.rate_hz={}", *o.rate_hz));
@@ -34,7 +33,7 @@ nav::NavParams resolve_params(const TrialOptions& o) {
 
 std::string options_json(const TrialOptions& o) {
   nlohmann::json j;
-  j["kind"] = o.kind;
+  j["kind"] = to_string(o.kind);
   j["seed"] = o.seed;
   if (o.cadence) j["cadence"] = *o.cadence;
   if (o.rate_hz) j["rate_hz"] = *o.rate_hz;
@@ -58,12 +57,7 @@ double default_max_duration_s(TrialKind kind) {
   }
   return 120.0;
 }
-double default_max_duration_s(const std::string& kind) {
-  const auto k = parse_trial_kind(kind);
-  return k ? default_max_duration_s(*k) : 120.0;
-}
 
 bool kind_uses_camera(TrialKind kind) { return kind != TrialKind::stair; }
-bool kind_uses_camera(const std::string& kind) { return kind != to_string(TrialKind::stair); }
 
 }  // namespace s2d::trial

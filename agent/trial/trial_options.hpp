@@ -13,7 +13,7 @@
 namespace s2d::trial {
 
 struct TrialOptions {
-  std::string kind = "stair";                  // e2e | line | corridor | stair (= the course name)
+  TrialKind kind = TrialKind::stair;           // also the course name
   std::uint64_t seed = 1;
   std::optional<std::string> cadence;          // settle | continuous  -> stair.cadence
   std::optional<double> rate_hz;               // -> loop.rate_hz
@@ -35,10 +35,7 @@ std::string options_json(const TrialOptions& o);
 TrialKind trial_kind(const std::string& name);
 double default_max_duration_s(TrialKind kind);
 bool kind_uses_camera(TrialKind kind);
-// The same for a kind's name (as the CLI, the store and DDS spell it); an unknown name gets the
-// defaults of a line trial (resolve_params rejects it).
-double default_max_duration_s(const std::string& kind);
-bool kind_uses_camera(const std::string& kind);
+// The kinds' names (as the CLI, the store, DDS and JSON spell them), from the one name table.
 const std::vector<std::string>& trial_kinds();
 
 }  // namespace s2d::trial

@@ -7,11 +7,11 @@
 
 namespace s2d::trial {
 
-TrialRun::TrialRun(std::string kind, std::uint64_t seed, const nav::NavParams& params, const Course& course,
+TrialRun::TrialRun(TrialKind kind, std::uint64_t seed, const nav::NavParams& params, const Course& course,
                    TrialLimits limits, TrialSink* sink)
     : params_(params), course_(course), limits_(limits), sink_(sink ? sink : &null_sink_) {
   if (course.platform) params_.stair.summit_turn_deg = nav::summit_turn_deg(*course.platform);
-  rec_.kind = trial_kind(kind);  // ConfigError naming the kinds if unknown
+  rec_.kind = kind;
   rec_.seed = seed;
 }
 

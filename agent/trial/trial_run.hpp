@@ -34,9 +34,8 @@ struct TrialLimits {
 
 class TrialRun {
  public:
-  // `kind` is the trial kind's name (ConfigError if it is none); `sink` must outlive the run (null:
-  // the record only).
-  TrialRun(std::string kind, std::uint64_t seed, const nav::NavParams& params, const Course& course,
+  // `sink` must outlive the run (null: the record only).
+  TrialRun(TrialKind kind, std::uint64_t seed, const nav::NavParams& params, const Course& course,
            TrialLimits limits, TrialSink* sink = nullptr);
 
   // The parameters the trial runs with: the given ones with the course's summit turn.

@@ -8,7 +8,7 @@ namespace s2d::trial {
 
 TrialSummary summarize(const TrialRecord& r) {
   TrialSummary s;
-  s.trial = to_string(r.kind);
+  s.trial = r.kind;
   s.seed = r.seed;
   s.duration_s = r.duration_s;
   s.transitions = r.transitions;
@@ -32,14 +32,13 @@ TrialSummary summarize(const TrialRecord& r) {
 
 nlohmann::json to_json(const TrialSummary& s) {
   nlohmann::json j;
-  j["trial"] = s.trial;
+  j["trial"] = to_string(s.trial);
   j["seed"] = s.seed;
   j["success"] = s.success;
   j["duration_s"] = s.duration_s;
   j["transitions"] = s.transitions;
   j["failure_mode"] = s.failure_mode.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.failure_mode);
-  const auto kind = parse_trial_kind(s.trial);
-  auto is = [&](TrialKind k) { return kind == k; };
+  auto is = [&](TrialKind k) { return s.trial == k; };
   if (is(TrialKind::stair) || is(TrialKind::e2e)) {
     j["truth_outcome"] = s.truth_outcome ? nlohmann::json(*s.truth_outcome) : nlohmann::json(nullptr);
     j["arrival_t_s"] = s.stair.arrival_t_s >= 0

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "agent/trial/trial_record.hpp"
+#include "shared/trace/trial_kind.hpp"
 #include "shared/analysis/labels/corridor_metrics.hpp"
 #include "shared/analysis/labels/line_metrics.hpp"
 #include "shared/analysis/labels/stair_labels.hpp"
@@ -13,7 +14,7 @@
 namespace s2d::trial {
 
 struct TrialSummary {
-  std::string trial;
+  TrialKind trial = TrialKind::stair;
   std::uint64_t seed = 0;
   bool success = false;
   double duration_s = 0.0;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "shared/core/error.hpp"
@@ -35,10 +36,10 @@ std::optional<CellRole> parse_cell_role(const std::string& s) {
 }
 
 std::string CampaignCell::key() const {
-  if (kind == "stair")
+  if (kind == TrialKind::stair)
     return fmt::format("stair/{}/{:g}Hz/{:.2f}mps/m{:g}", cadence.value_or("default"), rate_hz.value_or(0.0),
                        speed_mps.value_or(0.0), margin_deg.value_or(0.0));
-  std::string k = kind;
+  std::string k = to_string(kind);
   if (maneuver) k += "/" + *maneuver;
   if (rate_hz) k += fmt::format("/{:g}Hz", *rate_hz);
   return k;
@@ -65,7 +66,7 @@ namespace {
 CampaignCell stair(CellRole role, const char* cadence, double rate_hz, double speed_mps, double margin_deg,
                    int n, int phase) {
   CampaignCell c;
-  c.kind = "stair";
+  c.kind = TrialKind::stair;
   c.role = role;
   c.cadence = cadence;
   c.rate_hz = rate_hz;
@@ -76,7 +77,7 @@ CampaignCell stair(CellRole role, const char* cadence, double rate_hz, double sp
   return c;
 }
 
-CampaignCell other(const char* kind, CellRole role, std::optional<std::string> maneuver, int n) {
+CampaignCell other(TrialKind kind, CellRole role, std::optional<std::string> maneuver, int n) {
   CampaignCell c;
   c.kind = kind;
   c.role = role;
@@ -105,8 +106,8 @@ std::vector<CampaignCell> ablation_cells() {
 }
 
 std::vector<CampaignCell> corridor_cells() {
-  return {other("corridor", CellRole::corridor, "split", 20),
-          other("corridor", CellRole::corridor, "inplace", 20)};
+  return {other(TrialKind::corridor, CellRole::corridor, "split", 20),
+          other(TrialKind::corridor, CellRole::corridor, "inplace", 20)};
 }
 
 }  // namespace
@@ -123,8 +124,8 @@ std::vector<CampaignCell> preset_cells(const std::string& preset, std::optional<
     auto c = corridor_cells();
     cells.insert(cells.end(), c.begin(), c.end());
   }
-  if (preset == "e2e" || preset == "paper") cells.push_back(other("e2e", CellRole::e2e, std::nullopt, 20));
-  if (preset == "line" || preset == "paper") cells.push_back(other("line", CellRole::line, std::nullopt, 10));
+  if (preset == "e2e" || preset == "paper") cells.push_back(other(TrialKind::e2e, CellRole::e2e, std::nullopt, 20));
+  if (preset == "line" || preset == "paper") cells.push_back(other(TrialKind::line, CellRole::line, std::nullopt, 10));
   if (cells.empty())
     throw ConfigError(fmt::format("preset '{}' is not one of: ablation, corridor, e2e, line, paper", preset));
   if (n_per_cell) {
@@ -137,7 +138,7 @@ std::vector<CampaignCell> preset_cells(const std::string& preset, std::optional<
 nlohmann::json cell_to_json(const CampaignCell& c) {
   nlohmann::json j;
   j["key"] = c.key();
-  j["kind"] = c.kind;
+  j["kind"] = to_string(c.kind);
   j["role"] = to_string(c.role);
   if (c.cadence) j["cadence"] = *c.cadence;
   if (c.rate_hz) j["rate_hz"] = *c.rate_hz;
@@ -166,7 +167,11 @@ std::optional<T> optional_field(const nlohmann::json& j, const char* name) {
 CampaignCell cell_from_json(const nlohmann::json& j) {
   if (!j.is_object()) throw ConfigError("campaign cell: not a JSON object");
   CampaignCell c;
-  c.kind = optional_field<std::string>(j, "kind").value_or("");
+  const std::string kind = optional_field<std::string>(j, "kind").value_or("");
+  const auto k = parse_trial_kind(kind);
+  if (!k)
+    throw ConfigError(fmt::format("campaign cell: kind '{}' is not one of: {}", kind, fmt::join(trial::trial_kinds(), ", ")));
+  c.kind = *k;
   const std::string role = optional_field<std::string>(j, "role").value_or("");
   const auto r = parse_cell_role(role);
   if (!r) throw ConfigError(fmt::format("campaign cell: role '{}' is not known", role));

@@ -25,7 +25,7 @@ const char* to_string(CellRole r);
 std::optional<CellRole> parse_cell_role(const std::string& s);
 
 struct CampaignCell {
-  std::string kind;  // stair | corridor | e2e | line
+  TrialKind kind = TrialKind::stair;
   CellRole role = CellRole::matrix;
   std::optional<std::string> cadence;   // stair: continuous | settle
   std::optional<double> rate_hz;        // imposed loop rate, Hz (none: the parameter file's rate)

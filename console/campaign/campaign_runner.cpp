@@ -84,7 +84,7 @@ std::int64_t record_trial(const std::string& db_path, const db::TrialSpec& spec,
 }
 
 std::string headline_outcome(const trial::TrialSummary& s, const std::vector<TrialLabel>& labels) {
-  const std::string want = s.trial == "stair" ? "trace_criterion" : "ground_truth";
+  const std::string want = s.trial == TrialKind::stair ? "trace_criterion" : "ground_truth";
   for (const auto& l : labels)
     if (l.source == want) return l.outcome;
   return "unlabelled";
@@ -110,7 +110,7 @@ class Scheduler {
   void run(const std::vector<PlannedTrial>& phase1, const std::vector<PlannedTrial>& phase2) {
     queue_.assign(phase1.begin(), phase1.end());
     gated_ = phase2;
-    for (const auto& t : phase1) gate_remaining_ += cells_[t.cell].cell.kind == "stair" ? 1 : 0;
+    for (const auto& t : phase1) gate_remaining_ += cells_[t.cell].cell.kind == TrialKind::stair ? 1 : 0;
     if (gate_remaining_ == 0) {
       db::TrialStore store = db::TrialStore::open(o_.db_path, db::TrialStore::Access::read_write);
       open(store);
@@ -145,7 +145,7 @@ class Scheduler {
           queue_.pop_front();
         }
         run_one(t, store);
-        const bool gates = cells_[t.cell].cell.phase == 1 && cells_[t.cell].cell.kind == "stair";
+        const bool gates = cells_[t.cell].cell.phase == 1 && cells_[t.cell].cell.kind == TrialKind::stair;
         bool last = false;
         {
           std::lock_guard lock(m_);
@@ -173,7 +173,7 @@ class Scheduler {
     trial::TrialRecord rec = trial::run_lockstep_trial(*c.world, c.params, lo, c.cell.kind);
     const trial::TrialSummary sum = trial::summarize(rec);
     db::TrialSpec spec;
-    spec.kind = c.cell.kind;
+    spec.kind = to_string(c.cell.kind);
     spec.origin = db::TrialOrigin::simulation;
     spec.config_json = trial::options_json(opts);
     spec.seed = static_cast<std::int64_t>(t.seed);
@@ -254,7 +254,7 @@ db::Prediction register_h3(db::TrialStore& store, const std::string& campaign,
   std::vector<CampaignCell> validation;
   std::vector<std::string> keys;
   for (const auto& c : cells)
-    if (c.phase == 2 && c.kind == "stair") {
+    if (c.phase == 2 && c.kind == TrialKind::stair) {
       validation.push_back(c);
       keys.push_back(c.key());
     }
@@ -272,11 +272,11 @@ CampaignRunResult run_campaign(const std::vector<CampaignCell>& cells, const Cam
   // The store first (a file that is not a store is refused at once), then every cell's parameters and
   // every course's world: a bad value stops the campaign before it records anything.
   db::TrialStore store = db::TrialStore::open(o.db_path, db::TrialStore::Access::create);
-  std::map<std::string, trial::SimWorld> worlds;
+  std::map<TrialKind, trial::SimWorld> worlds;
   std::vector<PreparedCell> prepared;
   for (const auto& c : cells) {
     if (!worlds.count(c.kind))
-      worlds.emplace(c.kind, trial::load_sim_world(files.course, c.kind, files.robot));
+      worlds.emplace(c.kind, trial::load_sim_world(files.course, to_string(c.kind), files.robot));
     PreparedCell p{c, c.key(), {}, &worlds.at(c.kind)};
     p.params = trial::resolve_params(options_for(p, 1, files));
     prepared.push_back(std::move(p));
@@ -289,7 +289,7 @@ CampaignRunResult run_campaign(const std::vector<CampaignCell>& cells, const Cam
   std::int64_t total = 0;
   for (const auto& c : cells) total += c.n;
   const bool stair_validation = std::any_of(cells.begin(), cells.end(),
-                                            [](const auto& c) { return c.phase == 2 && c.kind == "stair"; });
+                                            [](const auto& c) { return c.phase == 2 && c.kind == TrialKind::stair; });
   Scheduler::OpenGate register_prediction;
   if (stair_validation)
     register_prediction = [&](db::TrialStore& s) {

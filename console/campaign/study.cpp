@@ -55,7 +55,7 @@ Study load_study(const db::TrialStore& store, const std::optional<std::string>& 
       continue;
     }
     const auto cell = s.cells.find(t.cell_key);
-    if (cell == s.cells.end() || cell->second.kind != t.kind) {
+    if (cell == s.cells.end() || parse_trial_kind(t.kind) != cell->second.kind) {
       ++s.undescribed_cells;
       continue;
     }
@@ -81,7 +81,7 @@ std::vector<StairCellCount> count_stair_cells(const Study& s, const std::string&
   std::vector<StairCellCount> out;
   for (const auto& key : s.cell_order) {
     const CampaignCell& cell = s.cells.at(key);
-    if (cell.kind != "stair" || std::find(roles.begin(), roles.end(), cell.role) == roles.end()) continue;
+    if (cell.kind != TrialKind::stair || std::find(roles.begin(), roles.end(), cell.role) == roles.end()) continue;
     StairCellCount c{cell, 0, 0, 0, {}};
     bool any = false;
     for (const auto& t : s.trials) {

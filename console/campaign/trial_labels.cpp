@@ -26,7 +26,7 @@ std::vector<TrialLabel> trial_labels(const trial::TrialSummary& s, const std::st
   const std::string trace_coder = "s2d " + software_version;
   const std::string sim = "simulator";
   std::vector<TrialLabel> out;
-  if (s.trial == "stair") {
+  if (s.trial == TrialKind::stair) {
     out.push_back(
         {"trace_criterion", trace_coder, trace_outcome(s.stair, s.stair.overshoot), trace_note(s.stair)});
     out.push_back({"trace_pitch_only", trace_coder, trace_outcome(s.stair, s.stair.overshoot_pitch_only),
@@ -36,7 +36,7 @@ std::vector<TrialLabel> trial_labels(const trial::TrialSummary& s, const std::st
     else
       out.push_back(
           {"ground_truth", sim, "unscorable", "the robot never reached the stair: " + trial_end_note(s)});
-  } else if (s.trial == "corridor") {
+  } else if (s.trial == TrialKind::corridor) {
     std::string outcome = "failure";
     if (s.failure_mode == "fall")
       outcome = "fall";
@@ -45,9 +45,9 @@ std::vector<TrialLabel> trial_labels(const trial::TrialSummary& s, const std::st
     out.push_back(
         {"ground_truth", sim, outcome,
          fmt::format("{}; max wall penetration {:.3f} m", trial_end_note(s), s.corridor.max_penetration_m)});
-  } else if (s.trial == "line") {
+  } else if (s.trial == TrialKind::line) {
     out.push_back({"ground_truth", sim, s.success ? "success" : "failure", trial_end_note(s)});
-  } else if (s.trial == "e2e") {
+  } else if (s.trial == TrialKind::e2e) {
     std::string outcome = "failure";
     if (s.truth_outcome && *s.truth_outcome == "overshoot")
       outcome = "overshoot";

@@ -23,23 +23,23 @@ struct RunOptions {
 };
 
 void print_summary(const trial::TrialSummary& s) {
-  std::cout << fmt::format("trial {} seed {}: {} in {:.2f} s, {} transitions{}\n", s.trial, s.seed,
+  std::cout << fmt::format("trial {} seed {}: {} in {:.2f} s, {} transitions{}\n", to_string(s.trial), s.seed,
                            s.success ? "SUCCESS" : "FAILURE", s.duration_s, s.transitions,
                            s.failure_mode.empty() ? "" : " (" + s.failure_mode + ")");
-  if (s.trial == "stair" || s.trial == "e2e")
+  if (s.trial == TrialKind::stair || s.trial == TrialKind::e2e)
     std::cout << fmt::format("  stair: truth {}, arrival {} at {:.2f} s, min pitch {:.1f} deg, max nose-down {:.1f} deg, "
                              "four-foot dwell {:.2f} s, trace criterion {}\n",
                              s.truth_outcome.value_or("-"), s.arrival_rule,
                              s.stair.arrival_t_s >= 0 ? s.stair.arrival_t_s - s.stair.stair_start_t_s : -1.0,
                              s.stair.min_pitch_deg, s.stair.max_nose_down_deg, s.stair.four_foot_dwell_s,
                              s.stair.overshoot ? "overshoot" : "no overshoot");
-  if ((s.trial == "corridor" || s.trial == "e2e") && s.corridor.seen)
+  if ((s.trial == TrialKind::corridor || s.trial == TrialKind::e2e) && s.corridor.seen)
     std::cout << fmt::format("  corridor: {:.2f} s, contact {}, max penetration {:.3f} m, min lateral {:.3f} m, exit "
                              "heading error {:.2f} deg, peak deviation {:.2f} deg\n",
                              s.corridor.corridor_time_s, s.corridor.wall_contact ? "yes" : "no",
                              s.corridor.max_penetration_m, s.corridor.min_lateral_range_m,
                              s.corridor.exit_heading_error_deg, s.corridor.peak_heading_deviation_deg);
-  if (s.trial == "line" || s.trial == "e2e")
+  if (s.trial == TrialKind::line || s.trial == TrialKind::e2e)
     std::cout << fmt::format("  line: traversal {:.2f} s, lost-line events {}, max recovery {:.2f} s\n",
                              s.line.traversal_time_s, s.line.lost_line_events, s.line.max_recovery_s);
 }
@@ -57,7 +57,7 @@ int run(RunOptions& o) {
   require_readable_file("--robot-file", t.robot_file);
   if (!o.trace.empty()) require_writable_target("--trace", o.trace);
   const nav::NavParams params = trial::resolve_params(t);
-  const trial::SimWorld world = trial::load_sim_world(t.course_file, t.kind, t.robot_file);
+  const trial::SimWorld world = trial::load_sim_world(t.course_file, to_string(t.kind), t.robot_file);
   trial::LockstepOptions lo;
   lo.seed = t.seed;
   lo.max_duration_s = o.max_duration_s > 0 ? o.max_duration_s : trial::default_max_duration_s(t.kind);
@@ -82,9 +82,11 @@ int run(RunOptions& o) {
 const CommandRegistration reg(30, [](CLI::App& app, CommandResult& result) {
   auto o = std::make_shared<RunOptions>();
   auto* c = app.add_subcommand("run", "Run one trial in lockstep with the simulated Go2 and print its summary");
-  c->add_option("--trial", o->trial.kind, "Trial kind: e2e | line | corridor | stair")
+  c->add_option_function<std::string>(
+       "--trial", [o](const std::string& k) { o->trial.kind = trial::trial_kind(k); },
+       "Trial kind: e2e | line | corridor | stair")
       ->required()
-      ->check(CLI::IsMember({"e2e", "line", "corridor", "stair"}));
+      ->check(CLI::IsMember(trial::trial_kinds()));
   c->add_option("--seed", o->trial.seed, "Trial seed")->required();
   c->add_option("--cadence", o->trial.cadence, "Stair climb cadence: settle | continuous")
       ->check(CLI::IsMember({"settle", "continuous"}));

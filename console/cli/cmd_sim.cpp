@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "agent/sim/sim_trace.hpp"
+#include "agent/trial/trial_options.hpp"
 #include "console/cli/cli_util.hpp"
 #include "shared/core/error.hpp"
 
@@ -54,7 +55,7 @@ const CommandRegistration reg(20, [](CLI::App& app, CommandResult&) {
   auto* c = app.add_subcommand("sim", "Drive the simulated Go2 from a command script; write sensors and ground truth");
   c->add_option("--course", o->course, "Course: e2e | line | corridor | stair")
       ->required()
-      ->check(CLI::IsMember({"e2e", "line", "corridor", "stair"}));
+      ->check(CLI::IsMember(trial::trial_kinds()));
   c->add_option("--commands", o->commands, "Command script CSV: t_s,command,vx,vy,vyaw (move|stop|stand|balance|damp)")
       ->required();
   c->add_option("--out", o->out, "Trace CSV to write")->required();

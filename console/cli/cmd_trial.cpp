@@ -193,9 +193,11 @@ const CommandRegistration reg(61, [](CLI::App& app, CommandResult& result) {
   auto* s = trial->add_subcommand("start", "Start a trial on the agent and hold the lease until it ends");
   add_common(s, *a);
   auto& t = a->trial;
-  s->add_option("--kind", t.kind, "Trial kind: e2e | line | corridor | stair")
+  s->add_option_function<std::string>(
+       "--kind", [&t](const std::string& k) { t.kind = trial::trial_kind(k); },
+       "Trial kind: e2e | line | corridor | stair")
       ->required()
-      ->check(CLI::IsMember({"e2e", "line", "corridor", "stair"}));
+      ->check(CLI::IsMember(trial::trial_kinds()));
   s->add_option("--seed", t.seed, "Trial seed (default 1)");
   s->add_option("--cadence", t.cadence, "Stair climb cadence: settle | continuous")
       ->check(CLI::IsMember({"settle", "continuous"}));

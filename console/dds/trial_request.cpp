@@ -11,7 +11,7 @@ namespace s2d::console {
 
 std::string start_config_json(const TrialRequest& r) {
   nlohmann::json j;
-  j["kind"] = r.kind;
+  j["kind"] = to_string(r.kind);
   j["seed"] = r.seed;
   if (r.cadence) j["cadence"] = *r.cadence;
   if (r.rate_hz) j["rate_hz"] = *r.rate_hz;

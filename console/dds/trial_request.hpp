@@ -8,10 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "shared/trace/trial_kind.hpp"
+
 namespace s2d::console {
 
 struct TrialRequest {
-  std::string kind;  // e2e | line | corridor | stair
+  TrialKind kind = TrialKind::stair;
   std::uint64_t seed = 1;
   std::optional<std::string> cadence;    // settle | continuous
   std::optional<double> rate_hz;         // imposed loop rate, Hz

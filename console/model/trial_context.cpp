@@ -19,7 +19,7 @@ namespace {
 // trial options; keys it does not have keep the options' defaults.
 trial::TrialOptions options_from_config(const db::TrialInfo& info, std::vector<std::string>& notes) {
   trial::TrialOptions o;
-  o.kind = info.kind;
+  o.kind = trial::trial_kind(info.kind);  // the store row: ConfigError naming the kinds if unknown
   const auto j = nlohmann::json::parse(info.config_json, nullptr, false);
   if (j.is_discarded() || !j.is_object() || j.empty()) {
     notes.push_back("config has no parameters: shipped defaults");
@@ -81,7 +81,7 @@ TrialContext trial_context(const db::TrialInfo& info) {
   } catch (const std::exception& e) {
     c.notes.push_back(fmt::format("trial parameters unreadable ({}): shipped defaults", e.what()));
     trial::TrialOptions d;
-    d.kind = info.kind;
+    d.kind = o.kind;
     p = trial::resolve_params(d);
   }
   c.cadence = p.stair.cadence == nav::Cadence::settle ? "settle" : "continuous";

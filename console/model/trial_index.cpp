@@ -27,7 +27,7 @@ std::vector<TrialRow> load_trial_rows(const db::TrialStore& store) {
       for (const char* k : {"rate_hz", "loop_rate_hz"})
         if (!r.rate_hz && j.contains(k) && j[k].is_number()) r.rate_hz = j[k].get<double>();
     }
-    if (!r.rate_hz || (r.cadence.empty() && info.kind == "stair")) {
+    if (!r.rate_hz || (r.cadence.empty() && parse_trial_kind(info.kind) == TrialKind::stair)) {
       if (!shipped_tried) {
         shipped_tried = true;
         try {
@@ -36,7 +36,7 @@ std::vector<TrialRow> load_trial_rows(const db::TrialStore& store) {
         }
       }
       if (shipped && !r.rate_hz) r.rate_hz = shipped->loop.rate_hz;
-      if (shipped && r.cadence.empty() && info.kind == "stair")
+      if (shipped && r.cadence.empty() && parse_trial_kind(info.kind) == TrialKind::stair)
         r.cadence = shipped->stair.cadence == nav::Cadence::settle ? "settle" : "continuous";
     }
     for (const auto& l : store.current_labels(info.id)) {

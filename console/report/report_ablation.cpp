@@ -3,6 +3,7 @@
 #include <set>
 
 #include "console/report/report.hpp"
+#include "shared/trace/trial_kind.hpp"
 #include "console/report/report_detail.hpp"
 
 namespace s2d::campaign {
@@ -45,7 +46,7 @@ bool overshoot_question(const std::string& outcome, std::string& answer) {
 std::vector<KappaPair> kappa_pairs(const Study& s) {
   std::set<std::string> raters;
   for (const auto& t : s.trials)
-    if (t.info.kind == "stair")
+    if (parse_trial_kind(t.info.kind) == TrialKind::stair)
       for (const auto& [r, o] : t.outcome) raters.insert(r);
   // The trace criterion first, as the paper sets every other source against it.
   std::vector<std::string> order;
@@ -60,7 +61,7 @@ std::vector<KappaPair> kappa_pairs(const Study& s) {
       k.rater_b = order[j];
       std::vector<std::string> a, b;
       for (const auto& t : s.trials) {
-        if (t.info.kind != "stair") continue;
+        if (parse_trial_kind(t.info.kind) != TrialKind::stair) continue;
         const auto oa = t.outcome.find(k.rater_a), ob = t.outcome.find(k.rater_b);
         if (oa == t.outcome.end() || ob == t.outcome.end()) continue;
         std::string qa, qb;
@@ -106,7 +107,7 @@ AblationReport ablation_report(const Study& s) {
     }
   }
   for (const auto& t : s.trials) {
-    if (t.info.kind != "stair") continue;
+    if (parse_trial_kind(t.info.kind) != TrialKind::stair) continue;
     ++r.stair_trials;
     const auto o = t.outcome.find("trace_criterion");
     if (o == t.outcome.end() || (o->second != "overshoot" && o->second != "safe")) ++r.excluded;

@@ -66,7 +66,7 @@ constexpr double kRateHz = 50.0;
 
 trial::TrialSummary lockstep(const std::string& kind, std::uint64_t seed) {
   trial::TrialOptions t;
-  t.kind = kind;
+  t.kind = trial::trial_kind(kind);
   t.seed = seed;
   t.rate_hz = kRateHz;
   t.course_file = default_course_file();
@@ -75,9 +75,9 @@ trial::TrialSummary lockstep(const std::string& kind, std::uint64_t seed) {
   const auto world = trial::load_sim_world(t.course_file, kind, t.robot_file);
   trial::LockstepOptions lo;
   lo.seed = seed;
-  lo.max_duration_s = trial::default_max_duration_s(kind);
-  lo.camera = trial::kind_uses_camera(kind);
-  return trial::summarize(trial::run_lockstep_trial(world, params, lo, kind));
+  lo.max_duration_s = trial::default_max_duration_s(t.kind);
+  lo.camera = trial::kind_uses_camera(t.kind);
+  return trial::summarize(trial::run_lockstep_trial(world, params, lo, t.kind));
 }
 
 // Runs one trial over DDS and returns its terminal event; `resyncs` = the simulator's clock re-bases.

@@ -24,7 +24,7 @@ TEST(TrialConfig, OptionsBecomeParameters) {
   const auto r = parse_trial_request(
       R"({"kind":"stair","seed":7,"cadence":"continuous","rate_hz":50,"speed_mps":0.4,"margin_deg":16,"maneuver":"inplace"})",
       {});
-  EXPECT_EQ(r.options.kind, "stair");
+  EXPECT_EQ(r.options.kind, TrialKind::stair);
   EXPECT_EQ(r.options.seed, 7u);
   EXPECT_DOUBLE_EQ(r.params.loop.rate_hz, 50.0);
   EXPECT_DOUBLE_EQ(r.params.stair.climb_speed_mps, 0.4);

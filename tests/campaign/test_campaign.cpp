@@ -195,7 +195,7 @@ TEST(Campaign, SameSeedSameOutcomesWhateverTheNumberOfJobs) {
   test::ScratchDir dir;
   std::vector<CampaignCell> cells;
   for (const auto& c : preset_cells("paper", 1))
-    if (c.kind != "e2e") cells.push_back(c);  // the end-to-end course is the slowest; its trials run above
+    if (c.kind != TrialKind::e2e) cells.push_back(c);  // the end-to-end course is the slowest; its trials run above
   run_campaign(cells, options(dir.file("a.sqlite"), 1, 11));
   run_campaign(cells, options(dir.file("b.sqlite"), 2, 11));
   const auto a = fingerprint(dir.file("a.sqlite"));

@@ -37,7 +37,7 @@ TEST(CampaignPresets, PaperHoldsTheAnalysedTrialsPlusTheLegacyBatch) {
 TEST(CampaignPresets, AblationIsTable4) {
   std::set<std::pair<std::string, double>> matrix;
   for (const auto& c : preset_cells("ablation")) {
-    ASSERT_EQ(c.kind, "stair");
+    ASSERT_EQ(c.kind, s2d::TrialKind::stair);
     if (c.role == CellRole::matrix) {
       EXPECT_EQ(c.n, 15);
       EXPECT_DOUBLE_EQ(*c.speed_mps, 0.30);
@@ -64,7 +64,7 @@ TEST(CampaignPresets, TheValidationCellsRunAfterThePrediction) {
   // Section 4.5: the fit came "before collecting the 40 Hz and 15 Hz validation cells".
   for (const auto& c : preset_cells("paper")) {
     const bool validation =
-        c.kind == "stair" && c.role == CellRole::matrix && (*c.rate_hz == 40 || *c.rate_hz == 15);
+        c.kind == TrialKind::stair && c.role == CellRole::matrix && (*c.rate_hz == 40 || *c.rate_hz == 15);
     EXPECT_EQ(c.phase, validation ? 2 : 1) << c.key();
   }
 }
@@ -149,7 +149,7 @@ TEST(CampaignPlan, OrderIsASeededShuffleAcrossCells) {
 
 TEST(CampaignLabels, OneLabelPerSourceInTheKindsVocabulary) {
   trial::TrialSummary s;
-  s.trial = "stair";
+  s.trial = TrialKind::stair;
   s.success = false;
   s.failure_mode = "timeout";
   auto l = trial_labels(s, "0.1.0");  // the trace never entered STAIR_TRAVERSAL, no ground truth
@@ -167,7 +167,7 @@ TEST(CampaignLabels, OneLabelPerSourceInTheKindsVocabulary) {
   EXPECT_EQ(l[2].outcome, "non_arrival");
 
   trial::TrialSummary c;
-  c.trial = "corridor";
+  c.trial = TrialKind::corridor;
   c.success = true;
   c.corridor.wall_contact = true;
   EXPECT_EQ(trial_labels(c, "0.1.0").at(0).outcome, "contact");
@@ -176,7 +176,7 @@ TEST(CampaignLabels, OneLabelPerSourceInTheKindsVocabulary) {
   EXPECT_EQ(trial_labels(c, "0.1.0").at(0).outcome, "fall");
 
   trial::TrialSummary e;
-  e.trial = "e2e";
+  e.trial = TrialKind::e2e;
   e.failure_mode = "timeout";
   EXPECT_EQ(trial_labels(e, "0.1.0").at(0).outcome, "failure");
   EXPECT_EQ(trial_end_note(e), "timeout");

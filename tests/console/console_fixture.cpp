@@ -19,20 +19,20 @@ namespace s2d::console::test {
 RecordedTrial record_lockstep_trial(const std::string& db_path, const std::string& kind, std::uint64_t seed,
                                     const std::string& cadence, bool keep_roi) {
   trial::TrialOptions t;
-  t.kind = kind;
+  t.kind = trial::trial_kind(kind);
   t.seed = seed;
   if (kind == "stair") t.cadence = cadence;
   t.course_file = default_course_file();
   t.robot_file = sim::default_robot_file();
   const nav::NavParams params = trial::resolve_params(t);
-  const trial::SimWorld world = trial::load_sim_world(t.course_file, t.kind, t.robot_file);
+  const trial::SimWorld world = trial::load_sim_world(t.course_file, to_string(t.kind), t.robot_file);
   trial::LockstepOptions lo;
   lo.seed = seed;
-  lo.max_duration_s = trial::default_max_duration_s(kind);
-  lo.camera = trial::kind_uses_camera(kind) || keep_roi;
+  lo.max_duration_s = trial::default_max_duration_s(t.kind);
+  lo.camera = trial::kind_uses_camera(t.kind) || keep_roi;
   lo.keep_roi_jpeg = keep_roi;
   lo.roi_keep_every = 3;
-  trial::TrialRecord rec = trial::run_lockstep_trial(world, params, lo, kind);
+  trial::TrialRecord rec = trial::run_lockstep_trial(world, params, lo, t.kind);
   db::TrialSpec spec;
   spec.kind = kind;
   spec.config_json = trial::options_json(t);

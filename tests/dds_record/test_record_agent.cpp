@@ -137,7 +137,7 @@ TEST(RecordAgent, AgentKilledMidTrialIsRecordedAsInterrupted) {
   ASSERT_TRUE(robot.ready(pp));
   console::TrialClient client(pp, "console-kill-agent");
   console::TrialRequest req;
-  req.kind = "stair";
+  req.kind = s2d::TrialKind::stair;
   req.seed = 3;
   const auto seq = client.send("start", console::start_config_json(req));
   ASSERT_TRUE(client.wait_answer(seq, {"started"}, 10s).has_value());
@@ -176,7 +176,7 @@ TEST(RecordAgent, SimKilledMidTrialRecordsTheAgentsAbortWithItsReason) {
   ASSERT_TRUE(robot.ready(pp));
   console::TrialClient client(pp, "console-kill-sim");
   console::TrialRequest req;
-  req.kind = "stair";
+  req.kind = s2d::TrialKind::stair;
   req.seed = 3;
   const auto seq = client.send("start", console::start_config_json(req));
   const auto started = client.wait_answer(seq, {"started"}, 10s);

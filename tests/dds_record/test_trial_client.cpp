@@ -55,7 +55,7 @@ TEST(TrialClient, StartIsAnsweredAndTheTrialEndIsSeenWhileHeartbeatsFlow) {
   console::TrialClient client(pp, "console-under-test");
   ASSERT_TRUE(client.wait_for_agent(10s));
   console::TrialRequest req;
-  req.kind = "stair";
+  req.kind = TrialKind::stair;
   req.seed = 11;
   req.rate_hz = 20.0;
   const auto seq = client.send("start", console::start_config_json(req));
@@ -123,7 +123,7 @@ TEST(TrialRequest, ParameterFileBecomesSettingsAndCommentsAreSkipped) {
   EXPECT_EQ(s, (std::vector<std::string>{"loop.rate_hz=30.5", "stair.cadence=\"continuous\"",
                                          "stair.recovery_margin_deg=14"}));
   console::TrialRequest r;
-  r.kind = "corridor";
+  r.kind = TrialKind::corridor;
   r.seed = 3;
   r.maneuver = "split";
   r.settings = s;

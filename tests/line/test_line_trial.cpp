@@ -66,7 +66,7 @@ TEST(LineTrial, TheShippedLineCourseIsFollowedToItsEndOnTenSeeds) {
     SCOPED_TRACE(seed);
     trial::LockstepOptions o;
     o.seed = seed;
-    const trial::TrialRecord rec = trial::run_lockstep_trial(w, p, o, "line");
+    const trial::TrialRecord rec = trial::run_lockstep_trial(w, p, o, TrialKind::line);
     EXPECT_TRUE(rec.finished && !rec.failed) << rec.failure_mode;
     ASSERT_FALSE(rec.truth.empty());
     const OnTape on = follow_truth(t, rec.truth, rec.truth.size());
@@ -102,7 +102,7 @@ TEST(LineTrial, TheEndToEndRunFollowsTheLineToTheObstacle) {
   trial::LockstepOptions o;
   o.seed = 1;
   o.max_duration_s = 60.0;
-  const trial::TrialRecord rec = trial::run_lockstep_trial(w, p, o, "e2e");
+  const trial::TrialRecord rec = trial::run_lockstep_trial(w, p, o, TrialKind::e2e);
   // The line-following part: until the coordinator first leaves LINE_FOLLOW (or the run ends).
   std::size_t until = rec.telemetry.size();
   for (std::size_t i = 0; i < rec.telemetry.size(); ++i)

@@ -20,7 +20,7 @@ struct CorridorRun {
 inline CorridorRun run_corridor(const std::string& maneuver, std::uint64_t seed,
                                const std::string& robot_file = "") {
   trial::TrialOptions t;
-  t.kind = "corridor";
+  t.kind = TrialKind::corridor;
   t.seed = seed;
   t.maneuver = maneuver;
   t.course_file = std::string(S2D_ASSETS_DIR) + "/course.json";
@@ -28,7 +28,7 @@ inline CorridorRun run_corridor(const std::string& maneuver, std::uint64_t seed,
   if (!robot_file.empty()) t.robot_file = robot_file;
   t.base_params_file = std::string(S2D_ASSETS_DIR) + "/params.json";
   const nav::NavParams params = trial::resolve_params(t);
-  const trial::SimWorld world = trial::load_sim_world(t.course_file, t.kind, t.robot_file);
+  const trial::SimWorld world = trial::load_sim_world(t.course_file, to_string(t.kind), t.robot_file);
   trial::LockstepOptions lo;
   lo.seed = seed;
   lo.max_duration_s = trial::default_max_duration_s(t.kind);

@@ -40,7 +40,7 @@ void BM_StairTrialLockstep(benchmark::State& st) {
     s2d::trial::LockstepOptions lo;
     lo.seed = seed++;
     lo.camera = false;
-    const auto r = s2d::trial::run_lockstep_trial(w, p, lo, "stair");
+    const auto r = s2d::trial::run_lockstep_trial(w, p, lo, s2d::TrialKind::stair);
     simulated += r.telemetry.back().t_s;
   }
   st.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
@@ -51,7 +51,7 @@ BENCHMARK(BM_StairTrialLockstep)->Unit(benchmark::kMillisecond);
 void BM_FullCourseWithCamera(benchmark::State& st) {
   const auto w = s2d::trial::load_sim_world(asset("course.json"), "e2e", asset("robot.json"));
   s2d::trial::TrialOptions o;
-  o.kind = "e2e";
+  o.kind = s2d::TrialKind::e2e;
   const auto p = s2d::trial::resolve_params(o);
   double simulated = 0.0;
   std::int64_t frames = 0;
@@ -60,7 +60,7 @@ void BM_FullCourseWithCamera(benchmark::State& st) {
     s2d::trial::LockstepOptions lo;
     lo.seed = seed++;
     lo.camera = true;
-    const auto r = s2d::trial::run_lockstep_trial(w, p, lo, "e2e");
+    const auto r = s2d::trial::run_lockstep_trial(w, p, lo, s2d::TrialKind::e2e);
     simulated += r.telemetry.back().t_s;
     frames += r.camera_frames;
   }

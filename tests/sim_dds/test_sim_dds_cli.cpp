@@ -80,6 +80,6 @@ TEST(SimDdsCli, DefaultsAreDomainOneRealTimeStair) {
   const SimDdsOptions o = parse_sim_dds_options(1, argv);
   EXPECT_EQ(o.domain, 1);
   EXPECT_EQ(o.time_scale, 1.0);
-  EXPECT_EQ(o.course, "stair");
+  EXPECT_EQ(o.course, s2d::TrialKind::stair);
   EXPECT_LT(o.duration_s, 0);
 }

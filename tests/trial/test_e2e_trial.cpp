@@ -41,7 +41,7 @@ TEST(EndToEnd, TheFullRouteAvoidsTheObstacleAndCompletes) {
     trial::LockstepOptions o;
     o.seed = seed;
     o.max_duration_s = 150.0;
-    const trial::TrialRecord rec = trial::run_lockstep_trial(w, p, o, "e2e");
+    const trial::TrialRecord rec = trial::run_lockstep_trial(w, p, o, TrialKind::e2e);
     EXPECT_TRUE(rec.finished && !rec.failed) << rec.failure_mode;
     EXPECT_TRUE(went(rec, UpperState::LINE_FOLLOW, UpperState::OBSTACLE_DETECTED));
     EXPECT_TRUE(went(rec, UpperState::OBSTACLE_DETECTED, UpperState::AVOIDANCE));

@@ -33,7 +33,7 @@ struct Feed {
   Course course = load_course(default_course_file(), "stair");
   RobotSensors sensors;  // stamps -1: the coordinator holds the robot
   Collect sink;
-  trial::TrialRun run{"stair", 1, nav::NavParams{}, course, {10.0, 0.5}, &sink};
+  trial::TrialRun run{TrialKind::stair, 1, nav::NavParams{}, course, {10.0, 0.5}, &sink};
   // Ticks at 10 Hz until the runner says the trial is over; `fall_at_s` marks the truth fallen from then.
   double until_over(double fall_at_s = 1e9) {
     for (int i = 0; i < 1000; ++i) {
@@ -106,7 +106,7 @@ TEST(TrialRun, TheCourseSetsTheSummitTurn) {
 // the runner's fall event and failure, as the real-time trial gives them.
 TEST(LockstepTrial, AFallIsFailureFallWithATrialEndEvent) {
   trial::TrialOptions o;
-  o.kind = "stair";
+  o.kind = TrialKind::stair;
   o.seed = 1;
   o.cadence = "continuous";
   o.rate_hz = 40;
@@ -117,8 +117,8 @@ TEST(LockstepTrial, AFallIsFailureFallWithATrialEndEvent) {
   trial::LockstepOptions lo;
   lo.seed = 1;
   lo.camera = false;
-  lo.max_duration_s = trial::default_max_duration_s("stair");
-  const trial::TrialRecord r = trial::run_lockstep_trial(w, p, lo, "stair");
+  lo.max_duration_s = trial::default_max_duration_s(TrialKind::stair);
+  const trial::TrialRecord r = trial::run_lockstep_trial(w, p, lo, TrialKind::stair);
   EXPECT_EQ(r.failure, EventReason::fall);
   EXPECT_EQ(r.failure_mode, "fall");
   const TrialEvent* e = find_end(r.events);
@@ -131,20 +131,20 @@ TEST(TrialKinds, TheOptionsValidateAgainstTheTable) {
   EXPECT_EQ(trial::trial_kind("corridor"), TrialKind::corridor);
   EXPECT_THROW(trial::trial_kind("stairs"), ConfigError);
   EXPECT_EQ(trial::trial_kinds().size(), kTrialKindNames.size());
-  EXPECT_DOUBLE_EQ(trial::default_max_duration_s(TrialKind::stair), trial::default_max_duration_s("stair"));
+  EXPECT_DOUBLE_EQ(trial::default_max_duration_s(TrialKind::stair), 90.0);
   EXPECT_FALSE(trial::kind_uses_camera(TrialKind::stair));
   EXPECT_TRUE(trial::kind_uses_camera(TrialKind::e2e));
 }
 
 TEST(LockstepTrial, ATimeoutIsFailureTimeoutWithATrialEndEvent) {
   trial::TrialOptions o;
-  o.kind = "line";
+  o.kind = TrialKind::line;
   const nav::NavParams p = trial::resolve_params(o);
   const trial::SimWorld w = trial::load_sim_world(default_course_file(), "line", sim::default_robot_file());
   trial::LockstepOptions lo;
   lo.seed = 2;
   lo.max_duration_s = 2.0;  // as tests/agent_runtime's real-time line trial
-  const trial::TrialRecord r = trial::run_lockstep_trial(w, p, lo, "line");
+  const trial::TrialRecord r = trial::run_lockstep_trial(w, p, lo, TrialKind::line);
   EXPECT_EQ(r.failure, EventReason::timeout);
   EXPECT_EQ(r.failure_mode, "timeout");
   const TrialEvent* e = find_end(r.events);

@@ -10,6 +10,7 @@
 #include "agent/trial/coordinator_results.hpp"
 #include "agent/trial/lockstep.hpp"
 #include "agent/trial/sim_world.hpp"
+#include "agent/trial/trial_options.hpp"
 #include "agent/trial/trial_summary.hpp"
 #include "shared/course/course.hpp"
 
@@ -64,7 +65,7 @@ TEST(TrialSummary, ALineLostEarlyInTheSimulatorIsNoSuccess) {
   trial::LockstepOptions o;
   o.seed = 1;
   o.max_duration_s = 20.0;
-  const trial::TrialRecord rec = trial::run_lockstep_trial(w, p, o, "line");
+  const trial::TrialRecord rec = trial::run_lockstep_trial(w, p, o, TrialKind::line);
   const trial::TrialSummary s = trial::summarize(rec);
   EXPECT_FALSE(s.success);
   EXPECT_EQ(s.failure_mode, "line lost before the track's end");
@@ -88,7 +89,7 @@ TEST(TrialSummary, RunJsonCarriesTheKeysOfEveryKind) {
     trial::LockstepOptions o;
     o.seed = 2;
     o.max_duration_s = 40.0;
-    const nlohmann::json j = trial::to_json(trial::summarize(trial::run_lockstep_trial(w, p, o, kind)));
+    const nlohmann::json j = trial::to_json(trial::summarize(trial::run_lockstep_trial(w, p, o, trial::trial_kind(kind))));
     std::vector<std::string> want = common;
     const auto& extra = kind == "stair" ? stair : kind == "corridor" ? corridor : line;
     want.insert(want.end(), extra.begin(), extra.end());

@@ -21,15 +21,15 @@ SimBackend::~SimBackend() {
   stop_threads();
 }
 
-const trial::SimWorld& SimBackend::world_for(const std::string& kind) {
+const trial::SimWorld& SimBackend::world_for(TrialKind kind) {
   auto& w = worlds_[kind];
-  if (!w) w = std::make_unique<trial::SimWorld>(trial::load_sim_world(o_.course_file, kind, o_.robot_file));
+  if (!w) w = std::make_unique<trial::SimWorld>(trial::load_sim_world(o_.course_file, to_string(kind), o_.robot_file));
   return *w;
 }
 
 void SimBackend::prepare_trial(const TrialSetup& setup) {
   stop_threads();
-  world_ = &world_for(setup.kind);  // throws ConfigError for an unknown course: nothing was changed yet
+  world_ = &world_for(setup.kind);  // throws ConfigError if the course file lacks it: nothing was changed yet
   seed_ = setup.seed;
   camera_rows_ = setup.line_pipeline ? line_roi_rows(world_->camera.height_px, *setup.line_pipeline)
                                      : std::pair{0, world_->camera.height_px};

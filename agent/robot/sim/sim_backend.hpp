@@ -20,7 +20,7 @@ struct SimBackendOptions {
   std::string course_file;            // default: the shipped course
   std::string robot_file;             // default: the shipped robot
   double time_scale = 1.0;            // simulated seconds per real second
-  std::string idle_course = "stair";  // the course the robot stands on before the first trial
+  TrialKind idle_course = TrialKind::stair;  // the course the robot stands on before the first trial
 };
 
 class SimBackend final : public RobotBackend {
@@ -43,10 +43,10 @@ class SimBackend final : public RobotBackend {
   void stop_threads();
   void step_thread();
   void render_thread();
-  const trial::SimWorld& world_for(const std::string& kind);
+  const trial::SimWorld& world_for(TrialKind kind);
 
   SimBackendOptions o_;
-  std::map<std::string, std::unique_ptr<trial::SimWorld>> worlds_;
+  std::map<TrialKind, std::unique_ptr<trial::SimWorld>> worlds_;
   const trial::SimWorld* world_ = nullptr;
   std::uint64_t seed_ = 0;
   std::pair<int, int> camera_rows_{0, 0};
