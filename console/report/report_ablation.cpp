@@ -2,6 +2,7 @@
 #include <algorithm>
 
 #include "console/report/report.hpp"
+#include "shared/trace/trial_kind.hpp"
 #include "console/report/report_detail.hpp"
 
 namespace s2d::campaign {
@@ -60,7 +61,7 @@ AblationReport ablation_report(const Study& s) {
     }
   }
   for (const auto& t : s.trials) {
-    if (t.info.kind != "stair") continue;
+    if (parse_trial_kind(t.info.kind) != TrialKind::stair) continue;
     ++r.stair_trials;
     const auto o = t.outcome.find("trace_criterion");
     if (o == t.outcome.end() || (o->second != "overshoot" && o->second != "safe")) ++r.excluded;

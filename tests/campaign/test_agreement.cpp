@@ -31,7 +31,7 @@ using Table = std::vector<std::vector<std::int64_t>>;
 
 CampaignCell stair_cell() {
   CampaignCell c;
-  c.kind = "stair";
+  c.kind = TrialKind::stair;
   c.role = CellRole::matrix;
   c.cadence = "settle";
   c.rate_hz = 20.0;
@@ -43,7 +43,7 @@ CampaignCell stair_cell() {
 
 CampaignCell corridor_cell() {
   CampaignCell c;
-  c.kind = "corridor";
+  c.kind = TrialKind::corridor;
   c.role = CellRole::corridor;
   c.maneuver = "split";
   c.n = 2;
@@ -53,7 +53,7 @@ CampaignCell corridor_cell() {
 std::int64_t record_trial(const std::string& db, const std::string& campaign, const CampaignCell& cell,
                           std::int64_t seed) {
   db::TrialSpec spec;
-  spec.kind = cell.kind;
+  spec.kind = to_string(cell.kind);
   spec.config_json = "{}";
   spec.seed = seed;
   spec.software_version = "test";
