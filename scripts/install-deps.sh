@@ -12,13 +12,15 @@ pkgs=(
   libboost-math-dev
   libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
   xvfb iproute2
-  nodejs npm
 )
 if [[ "${S2D_WITH_R:-0}" == 1 ]]; then pkgs+=(r-base-core); fi
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# Node.js and npm (the MCAP test reads files with Foxglove's @mcap/core): by command, not by package, since
+# a machine's Node.js may come with its own npm (e.g. NodeSource's nodejs), which Debian's npm conflicts with.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then missing+=(nodejs npm); fi
 if ((${#missing[@]})); then
   echo "s2d: installing ${#missing[@]} missing package(s): ${missing[*]}"
   export DEBIAN_FRONTEND=noninteractive
