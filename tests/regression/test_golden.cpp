@@ -47,7 +47,7 @@ bool volatile_key(const std::string& k) {
   const auto ends = [&](const std::string& suffix) {
     return k.size() >= suffix.size() && k.compare(k.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
-  return ends("_utc") || ends("_file") || k == "hash" || k == "path" || k == "trial_id" ||
+  return ends("_utc") || ends("_file") || ends("trial_id") || k == "hash" || k == "path" ||
          k == "prediction_chain_head" || k == "previous_hash";
 }
 
