@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <map>
 
 #include "db/schema/schema.hpp"
@@ -72,6 +73,21 @@ void check_rules(const sql::Connection& c, CheckReport& r) {
           "max(revision), count(*)) FROM labels GROUP BY trial_id, source, coder "
           "HAVING max(revision) <> count(*) OR min(revision) <> 1",
           r.problems);
+  collect(c,
+          "SELECT printf('trial %d: videos have revisions 1..%d but %d rows', trial_id, max(revision), "
+          "count(*)) FROM videos GROUP BY trial_id HAVING max(revision) <> count(*) OR min(revision) <> 1",
+          r.problems);
+  // A moved or deleted video file is not damage to the store, but the blind coder cannot watch it.
+  sql::Statement videos(c,
+                        "SELECT trial_id, resolved_path FROM videos v WHERE revision = "
+                        "(SELECT max(revision) FROM videos w WHERE w.trial_id = v.trial_id) ORDER BY trial_id");
+  while (videos.step()) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(videos.text(1), ec))
+      r.notes.push_back(fmt::format("trial {}: attached video {} does not exist (attach it again with "
+                                    "`s2d db attach-video`)",
+                                    videos.integer(0), videos.text(1)));
+  }
   collect(c,
           "SELECT printf('ROI frame %d of trial %d: bytes do not start like %s', id, trial_id, encoding) "
           "FROM roi_frames WHERE (encoding = 'jpeg' AND substr(data, 1, 3) <> x'FFD8FF') "

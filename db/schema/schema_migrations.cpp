@@ -287,6 +287,29 @@ ALTER TABLE trials ADD COLUMN chunked_telemetry INTEGER;
 ALTER TABLE trials ADD COLUMN chunked_truth INTEGER;
 )sql";
 
+// v5: video files attached to trials (a hardware trial's camera recording, for the blind coder).
+// Append-only like labels: attaching again is a new revision and the latest revision is the trial's
+// video. The path is kept as given and resolved absolute; frame count and rate are what OpenCV read
+// when it was attached. Trial time = video time + offset_s.
+constexpr const char* kV5 = R"sql(
+CREATE TABLE videos (
+  id INTEGER PRIMARY KEY,
+  trial_id INTEGER NOT NULL REFERENCES trials(id),
+  revision INTEGER NOT NULL CHECK (revision >= 1),
+  path TEXT NOT NULL CHECK (path <> ''),
+  resolved_path TEXT NOT NULL CHECK (substr(resolved_path, 1, 1) = '/'),
+  offset_s REAL NOT NULL CHECK (offset_s > -1e12 AND offset_s < 1e12),
+  n_frames INTEGER NOT NULL CHECK (n_frames > 0),
+  fps REAL NOT NULL CHECK (fps > 0 AND fps < 1e6),
+  attached_utc_ns INTEGER NOT NULL,
+  UNIQUE (trial_id, revision)
+);
+CREATE TRIGGER videos_no_update BEFORE UPDATE ON videos
+BEGIN SELECT RAISE(ABORT, 'videos are append-only: attach again for a new revision'); END;
+CREATE TRIGGER videos_no_delete BEFORE DELETE ON videos
+BEGIN SELECT RAISE(ABORT, 'videos are append-only'); END;
+)sql";
+
 }  // namespace
 
 const char* migration_sql(int to_version) {
@@ -299,6 +322,8 @@ const char* migration_sql(int to_version) {
       return kV3;
     case 4:
       return kV4;
+    case 5:
+      return kV5;
   }
   throw StoreError(fmt::format("no migration to schema version {}", to_version));
 }

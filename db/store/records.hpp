@@ -84,6 +84,20 @@ struct Label {
   std::string note;
 };
 
+// A video file attached to a trial (a hardware trial's camera recording, for blind coding). Trial
+// time = video time + offset_s: the video's first frame shows trial time offset_s.
+struct VideoAttachment {
+  std::int64_t id = 0;
+  std::int64_t trial_id = 0;
+  int revision = 1;           // 1 + the number of earlier attachments to this trial
+  std::string path;           // as the user gave it
+  std::string resolved_path;  // absolute, resolved when attached (what the console opens)
+  double offset_s = 0;        // trial time of the video's first frame, s
+  std::int64_t n_frames = 0;  // frames OpenCV read when it was attached
+  double fps = 0;             // frames per second of the file
+  std::int64_t attached_utc_ns = 0;
+};
+
 // A time interval of a trial with a kind ("wall_contact", "intervention") and free text.
 struct Annotation {
   std::int64_t id = 0;

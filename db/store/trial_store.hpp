@@ -61,6 +61,13 @@ class TrialStore {
   std::vector<Label> labels(std::int64_t trial_id) const;          // every revision, oldest first
   std::vector<Label> current_labels(std::int64_t trial_id) const;  // latest revision per source and coder
 
+  // Video files attached to a trial: append-only, attaching again is a new revision and the old one
+  // stays. The store checks the values (absolute resolved path, finite offset, frames > 0, fps > 0);
+  // whether the file opens is the caller's check (the store does not link a video library).
+  VideoAttachment attach_video(const VideoAttachment& video);
+  std::vector<VideoAttachment> videos(std::int64_t trial_id) const;            // every revision, oldest first
+  std::optional<VideoAttachment> current_video(std::int64_t trial_id) const;  // the latest revision
+
   Annotation add_annotation(std::int64_t trial_id, double t_begin_s, double t_end_s, const std::string& kind,
                             const std::string& text, const std::string& author);
   std::vector<Annotation> annotations(std::int64_t trial_id) const;
