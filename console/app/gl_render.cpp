@@ -35,19 +35,21 @@ RoiTexture::~RoiTexture() {
   if (tex_) glDeleteTextures(1, &tex_);
 }
 
-void* RoiTexture::get(const RoiImage& img) {
+void* RoiTexture::get(const RoiImage& img) { return get_rgba(img.index, img.width, img.height, img.rgba.data()); }
+
+void* RoiTexture::get_rgba(std::size_t index, int width, int height, const std::uint8_t* rgba) {
   if (!tex_) {
     glGenTextures(1, &tex_);
     glBindTexture(GL_TEXTURE_2D, tex_);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   }
-  if (img.index != index_ || source_ != img.rgba.data()) {
+  if (index != index_ || source_ != rgba) {
     glBindTexture(GL_TEXTURE_2D, tex_);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, img.width, img.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
-    index_ = img.index;
-    source_ = img.rgba.data();
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    index_ = index;
+    source_ = rgba;
   }
   return reinterpret_cast<void*>(static_cast<std::uintptr_t>(tex_));
 }
@@ -125,6 +127,10 @@ HeadlessRenderer::~HeadlessRenderer() {
 }
 
 void HeadlessRenderer::frame(AppState& s, double dt_s) {
+  frame_with([&] { draw_frame(s, services_); }, dt_s);
+}
+
+void HeadlessRenderer::frame_with(const std::function<void()>& draw, double dt_s) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   ImGuiIO& io = ImGui::GetIO();
@@ -132,7 +138,7 @@ void HeadlessRenderer::frame(AppState& s, double dt_s) {
   io.DeltaTime = static_cast<float>(dt_s > 0 ? dt_s : 1.0 / 60.0);
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
-  draw_frame(s, services_);
+  draw();
   ImGui::Render();
   const auto t1 = Clock::now();
   vertices_ = static_cast<std::size_t>(ImGui::GetDrawData()->TotalVtxCount);

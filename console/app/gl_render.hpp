@@ -2,6 +2,7 @@
 // texture, reading pixels back. Only the .cpp files include GL.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,6 +25,8 @@ class RoiTexture {
  public:
   ~RoiTexture();
   void* get(const RoiImage& img);
+  // Any RGBA8 image; `index` must change whenever its pixels do (the blind coder's video frame).
+  void* get_rgba(std::size_t index, int width, int height, const std::uint8_t* rgba);
  private:
   unsigned tex_ = 0;
   std::size_t index_ = static_cast<std::size_t>(-1);
@@ -44,6 +47,12 @@ class HeadlessRenderer {
 
   // One frame of draw_frame(s) into the FBO; dt_s is the frame's ImGui delta time.
   void frame(AppState& s, double dt_s = 1.0 / 60.0);
+  // One frame of any UI (the blind coder's), drawn by `draw` between NewFrame and Render.
+  void frame_with(const std::function<void()>& draw, double dt_s = 1.0 / 60.0);
+  // The renderer's image texture, for a frame drawn by frame_with (see RoiTexture::get_rgba).
+  void* texture_rgba(std::size_t index, int width, int height, const std::uint8_t* rgba) {
+    return roi_->get_rgba(index, width, height, rgba);
+  }
   // Where the last frame's time went, ms: building it (panels, decimation, ImGui) and submitting
   // it to GL (the rasterizer runs on its own threads and may still be drawing when this returns).
   double last_build_ms() const { return build_ms_; }

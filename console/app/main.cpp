@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (o->bench) return run_bench(*o);
+    if (o->blind) return run_blind(*o);
     std::optional<ScriptRunner> script;
     if (!o->actions.empty()) script.emplace(load_script(o->actions));
     AppState s = open_app(o->db, o->layout_dir);

@@ -40,6 +40,9 @@ std::optional<ConsoleOptions> parse_options(int argc, char** argv) {
   app.add_option("--layout", o.layout, "Layout name (default: the trial kind's)");
   app.add_option("--layout-dir", o.layout_dir, "Layout folder (default: assets/layouts)");
   app.add_option("--actions", o.actions, "Run this timed script of UI actions");
+  app.add_flag("--blind", o.blind, "Blind coding: the video only, no condition or trace (needs --coder)");
+  app.add_option("--coder", o.coder, "Blind coding: your name (labels are saved under it; seeds your order)");
+  app.add_option("--campaign", o.campaign, "Blind coding: only this campaign's trials");
   app.add_flag("--bench", o.bench, "Benchmark: synthetic trial, open time, panning frame rate, memory");
   app.add_option("--bench-minutes", o.bench_minutes, "Benchmark trial length, minutes (default 10)");
   app.add_option("--bench-rate", o.bench_rate_hz, "Benchmark telemetry rate, Hz (default 500)");
@@ -70,6 +73,15 @@ std::optional<ConsoleOptions> parse_options(int argc, char** argv) {
     if (!(o.bench_rate_hz >= 1 && o.bench_rate_hz <= 2000))
       throw std::invalid_argument(fmt::format("--bench-rate: {} is outside [1, 2000]", o.bench_rate_hz));
     return o;
+  }
+  if (!o.blind && app.count("--coder")) throw std::invalid_argument("--coder: needs --blind");
+  if (!o.blind && app.count("--campaign")) throw std::invalid_argument("--campaign: needs --blind");
+  if (o.blind) {
+    if (!app.count("--coder")) throw std::invalid_argument("--blind: needs --coder NAME (your labels are saved under it)");
+    // These would open a chosen trial or its traces: a blind coder sees trials only in their own order.
+    for (const char* opt : {"--trial", "--at", "--layout"})
+      if (app.count(opt)) throw std::invalid_argument(fmt::format("{}: not available with --blind", opt));
+    if (app.count("--campaign") && o.campaign.empty()) throw std::invalid_argument("--campaign: empty name");
   }
   if (o.db.empty()) throw std::invalid_argument("--db: required (the trial store to open; created if missing)");
   if (!o.screenshot.empty() && !o.headless)

@@ -16,6 +16,9 @@ struct ConsoleOptions {
   std::string layout;               // --layout NAME
   std::string actions;              // --actions FILE
   std::string layout_dir;           // --layout-dir DIR (default assets/layouts)
+  bool blind = false;               // --blind: blind coding (needs --coder)
+  std::string coder;                // --coder NAME: the blind coder, seeds the order
+  std::string campaign;             // --campaign C: blind-code only this campaign's trials
   bool bench = false;               // --bench
   double bench_minutes = 10.0;      // --bench-minutes
   double bench_rate_hz = 500.0;     // --bench-rate

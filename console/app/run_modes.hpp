@@ -1,4 +1,4 @@
-// The three ways s2d-console runs: a window (GLFW), one headless frame or script (EGL), the benchmark.
+// The ways s2d-console runs: a window (GLFW), one headless frame or script (EGL), the benchmark.
 #pragma once
 #include <optional>
 
@@ -12,5 +12,7 @@ namespace s2d::console {
 int run_window(AppState& s, const ConsoleOptions& o, std::optional<ScriptRunner> script);
 int run_headless(AppState& s, const ConsoleOptions& o, std::optional<ScriptRunner> script);
 int run_bench(const ConsoleOptions& o);
+// --blind: the blind coder's console (blind_state.hpp), window or headless.
+int run_blind(const ConsoleOptions& o);
 
 }  // namespace s2d::console
