@@ -159,7 +159,8 @@ void tick_blind(BlindSession& s, double dt_s) {
   set_playhead(s, t);
 }
 
-void code_blind(BlindSession& s, const std::string& outcome) {
+void code_blind(BlindSession& s, const std::string& outcome_ref) {
+  const std::string outcome = outcome_ref;  // may refer into view.outcomes, which the next trial replaces
   const auto& allowed = s.view.outcomes;
   if (std::find(allowed.begin(), allowed.end(), outcome) == allowed.end())
     throw ConfigError(fmt::format("outcome '{}' is not one of: {}", outcome, fmt::join(allowed, ", ")));

@@ -5,8 +5,10 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <opencv2/videoio/registry.hpp>
 
 #include "shared/core/error.hpp"
 
@@ -17,9 +19,13 @@ namespace {
 constexpr double kBoundaryTolerance = 1e-6;
 
 cv::VideoCapture open_capture(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw ConfigError(fmt::format("video {}: no such file", path));
   cv::VideoCapture cap;
   try {
-    cap.open(path, cv::CAP_ANY);
+    // FFmpeg reads every common container; letting OpenCV try each backend in turn on a file that is
+    // no video fills stderr with GStreamer's and the image-sequence reader's complaints.
+    cap.open(path, cv::videoio_registry::hasBackend(cv::CAP_FFMPEG) ? cv::CAP_FFMPEG : cv::CAP_ANY);
   } catch (const cv::Exception& e) {
     throw ConfigError(fmt::format("video {}: OpenCV cannot open it: {}", path, e.what()));
   }

@@ -22,3 +22,14 @@ add_dependencies(test_console_headless s2d-console)
 
 add_executable(console_record_fixture record_fixture_main.cpp)
 target_link_libraries(console_record_fixture PRIVATE s2d_console_test_support)
+
+# Blind coding and video files: real MJPG/AVI files written by OpenCV, a real store, the blind
+# session and its headless frame; `s2d db attach-video` run as a user runs it.
+add_library(s2d_console_blind_support STATIC blind_fixture.cpp)
+target_link_libraries(s2d_console_blind_support PUBLIC s2d_db fmt::fmt opencv_videoio opencv_imgproc opencv_core)
+s2d_add_test(test_console_blind
+  SOURCES test_blind.cpp test_video.cpp
+  LIBS s2d_console_app s2d_console_model s2d_console_blind_support s2d_console_test_support fmt::fmt
+  TIMEOUT 120)
+target_compile_definitions(test_console_blind PRIVATE S2D_CLI="$<TARGET_FILE:s2d>")
+add_dependencies(test_console_blind s2d)
