@@ -29,7 +29,11 @@ add_library(s2d_console_blind_support STATIC blind_fixture.cpp)
 target_link_libraries(s2d_console_blind_support PUBLIC s2d_db fmt::fmt opencv_videoio opencv_imgproc opencv_core)
 s2d_add_test(test_console_blind
   SOURCES test_blind.cpp test_video.cpp
-  LIBS s2d_console_app s2d_console_model s2d_console_blind_support s2d_console_test_support fmt::fmt
+  LIBS s2d_console_app s2d_console_model s2d_console_blind_support s2d_console_test_support opencv_imgcodecs fmt::fmt
   TIMEOUT 120)
 target_compile_definitions(test_console_blind PRIVATE S2D_CLI="$<TARGET_FILE:s2d>")
 add_dependencies(test_console_blind s2d)
+target_compile_definitions(test_console_blind PRIVATE S2D_CONSOLE="$<TARGET_FILE:s2d-console>")
+add_dependencies(test_console_blind s2d-console)
+add_executable(blind_store_fixture blind_store_main.cpp)
+target_link_libraries(blind_store_fixture PRIVATE s2d_console_blind_support)

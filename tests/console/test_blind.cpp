@@ -4,7 +4,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
 #include <numeric>
 #include <set>
 
@@ -246,6 +251,58 @@ TEST(BlindScript, ValidatesEveryLineFirst) {
   EXPECT_THAT(err("at 0 seek t=abc\n"), HasSubstr("t: 'abc' is not a number"));
   EXPECT_THAT(err("at 0 code\n"), HasSubstr("missing field 'outcome'"));
   EXPECT_THAT(err("at 1 play\nat 0 pause\n"), HasSubstr("before the previous line"));
+}
+
+}  // namespace
+}  // namespace s2d::console
+
+namespace s2d::console {
+namespace {
+
+// The program as a coder runs it: headless, a script that watches, codes two trials and quits; then
+// a second run resumes at the third trial.
+TEST(BlindConsole, ScriptCodesTrialsAndARestartResumes) {
+  BlindStore st;
+  const std::string script = st.dir.file("code.actions");
+  const std::string shot = st.dir.file("blind.png");
+  {
+    std::ofstream f(script);
+    f << "at 0 play\nat 0.5 pause\nat 0.6 step n=2\nat 0.7 screenshot " << shot
+      << "\nat 0.8 code outcome=unscorable\nat 0.9 code outcome=unscorable\nat 1 quit\n";
+  }
+  const auto run = [&](const std::string& args) {
+    const std::string cmd = std::string(S2D_CONSOLE) + " --blind --db " + st.db + " " + args + " 2>&1";
+    std::FILE* p = popen(cmd.c_str(), "r");
+    std::string out;
+    char buf[4096];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+    const int status = pclose(p);
+    return std::make_pair(WIFEXITED(status) ? WEXITSTATUS(status) : -1, out);
+  };
+  auto [code, out] = run("--coder coder_kim --campaign dose_cell_study --headless --size 900x600 --actions " + script);
+  ASSERT_EQ(code, 0) << out;
+  EXPECT_THAT(out, HasSubstr("wrote " + shot));
+  expect_reveals_nothing(out, st.trials);
+  const cv::Mat png = cv::imread(shot);
+  ASSERT_FALSE(png.empty());
+  EXPECT_EQ(png.cols, 900);
+  EXPECT_EQ(png.rows, 600);
+  BlindSession s = open_blind(st.db, "coder_kim", "dose_cell_study");
+  EXPECT_EQ(s.view.coded, 2);
+  EXPECT_EQ(s.view.position, 3);
+  for (int i = 0; i < 2; ++i) {
+    const auto labels = s.store->current_labels(s.order[i]);
+    EXPECT_TRUE(std::any_of(labels.begin(), labels.end(), [](const db::Label& l) {
+      return l.source == "blind_coder" && l.coder == "coder_kim" && l.outcome == "unscorable";
+    })) << "position " << i + 1;
+  }
+  // Refused on the command line, by name.
+  std::tie(code, out) = run("--coder coder_kim --trial 700001 --headless --screenshot " + shot);
+  EXPECT_EQ(code, 2);
+  EXPECT_THAT(out, HasSubstr("--trial: not available with --blind"));
+  std::tie(code, out) = run("--headless --screenshot " + shot);
+  EXPECT_EQ(code, 2);
+  EXPECT_THAT(out, HasSubstr("--blind: needs --coder"));
 }
 
 }  // namespace
