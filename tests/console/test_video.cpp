@@ -169,6 +169,8 @@ TEST(AttachVideo, RefusesBadInputByName) {
   test::write_bar_video(file, 5, 10.0);
   const std::string text = dir.file("text.avi");
   std::ofstream(text) << "not a video\n";
+  const std::string empty = dir.file("empty.avi");
+  test::write_bar_video(empty, 0, 10.0);  // a container with no frame in it
   const auto refused = [&](const std::string& args, const std::string& named) {
     const CliRun r = s2d("db attach-video --db " + db + " " + args, dir.path);
     EXPECT_EQ(r.code, 2) << args << ": " << r.out;
@@ -177,6 +179,7 @@ TEST(AttachVideo, RefusesBadInputByName) {
   refused(fmt::format("--trial 99 {} --offset 0", file), "no trial with id 99");
   refused(fmt::format("--trial {} {} --offset 0", hw, dir.file("none.avi")), "none.avi: no such file");
   refused(fmt::format("--trial {} {} --offset 0", hw, text), "text.avi");
+  refused(fmt::format("--trial {} {} --offset 0", hw, empty), "empty.avi");
   refused(fmt::format("--trial {} {} --offset nan", hw, file), "--offset nan");
   refused(fmt::format("--trial {} {} --offset inf", hw, file), "--offset inf");
   refused(fmt::format("--trial {} {} --offset 1.5s", hw, file), "--offset '1.5s'");
