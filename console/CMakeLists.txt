@@ -2,8 +2,11 @@
 add_subdirectory(campaign)
 add_subdirectory(report)
 add_subdirectory(dds)
-add_subdirectory(cli)
 # s2d-console: plot engine, data model, application
 add_subdirectory(plot)
 add_subdirectory(model)
 add_subdirectory(app)
+# the paper's figures (the CLI's `s2d figures` and the console's study view)
+add_subdirectory(figures)
+# `s2d` last: it checks that every library it links is defined
+add_subdirectory(cli)

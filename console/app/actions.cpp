@@ -1,4 +1,5 @@
 #include "console/app/actions.hpp"
+#include "console/app/study_actions.hpp"
 
 #include <fmt/format.h>
 
@@ -78,10 +79,12 @@ void select_trial(AppState& s, std::int64_t id) {
 
 void wait_loaded(AppState& s) {
   if (s.source) s.source->wait();
+  if (s.study) wait_study(s);
   on_frame(s);
 }
 
 void on_frame(AppState& s) {
+  adopt_study(s);
   if (s.fit_pending && s.source && s.source->complete()) {
     s.fit_pending = false;
     const auto& d = s.source->data();

@@ -125,6 +125,10 @@ HeadlessRenderer::~HeadlessRenderer() {
 }
 
 void HeadlessRenderer::frame(AppState& s, double dt_s) {
+  frame([&] { draw_frame(s, services_); }, dt_s);
+}
+
+void HeadlessRenderer::frame(const std::function<void()>& draw, double dt_s) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   ImGuiIO& io = ImGui::GetIO();
@@ -132,7 +136,7 @@ void HeadlessRenderer::frame(AppState& s, double dt_s) {
   io.DeltaTime = static_cast<float>(dt_s > 0 ? dt_s : 1.0 / 60.0);
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
-  draw_frame(s, services_);
+  draw();
   ImGui::Render();
   const auto t1 = Clock::now();
   vertices_ = static_cast<std::size_t>(ImGui::GetDrawData()->TotalVtxCount);

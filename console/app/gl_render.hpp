@@ -2,6 +2,7 @@
 // texture, reading pixels back. Only the .cpp files include GL.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -44,6 +45,8 @@ class HeadlessRenderer {
 
   // One frame of draw_frame(s) into the FBO; dt_s is the frame's ImGui delta time.
   void frame(AppState& s, double dt_s = 1.0 / 60.0);
+  // One frame of any ImGui drawing (`s2d figures` draws figures, not the console).
+  void frame(const std::function<void()>& draw, double dt_s = 1.0 / 60.0);
   // Where the last frame's time went, ms: building it (panels, decimation, ImGui) and submitting
   // it to GL (the rasterizer runs on its own threads and may still be drawing when this returns).
   double last_build_ms() const { return build_ms_; }

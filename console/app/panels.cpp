@@ -276,10 +276,15 @@ void draw_events(PanelContext& c, const PanelSpec& p, float h) {
 
 void draw_map(PanelContext& c, const PanelSpec& p, float w, float h);  // map_panel.cpp
 void draw_overlay(PanelContext& c, const PanelSpec& p, float h);       // overlay_panel.cpp
+void draw_study(PanelContext& c, const PanelSpec& p, float w, float h);  // study_panel.cpp
 
 void draw_panel(PanelContext& c, const PanelSpec& p, float width, float height) {
   const ImVec2 pos = ImGui::GetCursorScreenPos();
   c.s.report.panels[p.id] = plot::Rect{pos.x, pos.y, width, height};
+  if (p.kind == PanelKind::study) {  // the store's campaigns: needs no trial open
+    draw_study(c, p, width, height);
+    return;
+  }
   if (p.kind == PanelKind::overlay) {  // many trials: needs none open
     draw_overlay(c, p, height);
     return;
@@ -300,6 +305,7 @@ void draw_panel(PanelContext& c, const PanelSpec& p, float width, float height) 
     case PanelKind::map: draw_map(c, p, width, height); break;
     case PanelKind::events: draw_events(c, p, height); break;
     case PanelKind::overlay: break;  // drawn above
+    case PanelKind::study: break;
   }
 }
 

@@ -11,6 +11,7 @@
 #include "console/app/actions.hpp"
 #include "console/app/export_actions.hpp"
 #include "console/app/overlay_actions.hpp"
+#include "console/app/study_actions.hpp"
 #include "shared/core/error.hpp"
 
 namespace s2d::console {
@@ -40,6 +41,7 @@ const std::map<std::string, VerbRule>& rules() {
       {"export-csv", {{}, {}, true}},
       {"backup", {{}, {}, true}},
       {"overlay", {{"channel", "align"}, {"by", "t0", "t1"}}},
+      {"study", {{}, {"campaign", "figure"}}},
       {"wait", {{}, {}}},
       {"quit", {{}, {}}},
   };
@@ -216,6 +218,13 @@ void run_step(AppState& s, const ScriptStep& st, const ScriptRunner::Screenshot&
       const auto opt = [&](const char* k) { return st.args.count(k) ? std::optional<double>(num(k)) : std::nullopt; };
       show_overlay(s, st.args.at("channel"), st.args.at("align"), st.args.count("by") ? st.args.at("by") : "cadence",
                    opt("t0"), opt("t1"));
+    }
+    else if (st.verb == "study") {
+      std::optional<std::string> campaign;
+      if (st.args.count("campaign") && st.args.at("campaign") != "all") campaign = st.args.at("campaign");
+      if (!s.study || st.args.count("campaign")) set_study_campaign(s, campaign);
+      if (st.args.count("figure")) set_study_figure(s, st.args.at("figure"));
+      wait_study(s);
     }
     else if (st.verb == "wait") wait_loaded(s);
     else if (st.verb == "quit") quit(s);

@@ -13,7 +13,7 @@ set_target_properties(s2d PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR
 add_library(s2d_cli_deps INTERFACE)
 target_link_libraries(s2d_cli_deps INTERFACE s2d_shared CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 foreach(lib IN ITEMS s2d_stats s2d_feasibility s2d_labels s2d_sim_camera s2d_nav_line s2d_sim s2d_nav s2d_trial
-                     s2d_db s2d_campaign s2d_report s2d_console_dds)
+                     s2d_db s2d_campaign s2d_report s2d_console_dds s2d_figures_files)
   if(NOT TARGET ${lib})
     message(FATAL_ERROR "s2d needs the library ${lib}, which the build did not define (its folder or its "
                         "CMakeLists.txt is missing)")

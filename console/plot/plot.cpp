@@ -54,6 +54,7 @@ struct Context {
   std::vector<LaneItem> lanes;
   std::vector<EventMark> events;
   std::vector<std::pair<std::string, Color>> notes;
+  std::vector<detail::Deferred> deferred;  // plot_items.cpp's primitives, drawn in declaration order
 };
 Context g;
 
@@ -65,6 +66,9 @@ double nice_step(double span, int target) {
   const double f = raw / mag;
   return mag * (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10);
 }
+
+// Enough decimals to tell ticks `step` apart (0.005 -> 3).
+int decimals(double step) { return std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9))); }
 
 void fmt_value(char* buf, std::size_t n, double v) {
   const double a = std::fabs(v);
@@ -83,7 +87,7 @@ void draw_ticks(ImDrawList* dl, const Transform& T, bool y_ticks, bool x_ticks) 
     for (double t = std::ceil(T.x.min / step) * step; t <= T.x.max; t += step) {
       const float px = std::floor(T.x_to_px(t)) + 0.5f;
       dl->AddLine(v2(px, r.y), v2(px, r.y + r.h), grid);
-      std::snprintf(buf, sizeof buf, step < 1 ? "%.2f" : "%.0f", t);
+      std::snprintf(buf, sizeof buf, "%.*f", step < 0.01 ? decimals(step) : step < 1 ? 2 : 0, t);
       dl->AddText(v2(px - 10, r.y + r.h + 1), text, buf);
     }
   }
@@ -92,7 +96,8 @@ void draw_ticks(ImDrawList* dl, const Transform& T, bool y_ticks, bool x_ticks) 
     for (double v = std::ceil(T.y.min / step) * step; v <= T.y.max; v += step) {
       const float py = std::floor(T.y_to_px(v)) + 0.5f;
       dl->AddLine(v2(r.x, py), v2(r.x + r.w, py), grid);
-      std::snprintf(buf, sizeof buf, step < 0.1 ? "%.2f" : step < 1 ? "%.1f" : "%.0f", std::fabs(v) < 1e-12 ? 0.0 : v);
+      std::snprintf(buf, sizeof buf, "%.*f", step < 0.01 ? decimals(step) : step < 0.1 ? 2 : step < 1 ? 1 : 0,
+                    std::fabs(v) < 1e-12 ? 0.0 : v);
       const float w = ImGui::CalcTextSize(buf).x;
       dl->AddText(v2(r.x - w - 4, py - 7), text, buf);
     }
@@ -186,8 +191,9 @@ bool BeginPlot(const PlotSpec& spec) {
   if (!ImGui::IsItemVisible() || !spec.x.valid()) return false;
   g.frame = Rect{pos.x, pos.y, w, h};
   const float left = spec.lanes ? 110.0f : kLeftMargin;
+  const float bottom = (spec.show_x_ticks ? kBottomMargin : 2) + (spec.x_label[0] ? kTitleHeight : 0);
   g.area = Rect{std::floor(pos.x + left), std::floor(pos.y + kTitleHeight), std::floor(w - left - 8),
-                std::floor(h - kTitleHeight - (spec.show_x_ticks ? kBottomMargin : 2))};
+                std::floor(h - kTitleHeight - bottom)};
   if (g.area.w < 10 || g.area.h < 10) return false;
   g.open = true;
   return true;
@@ -246,6 +252,13 @@ void PlotNote(const std::string& text, Color color) {
   if (g.open) g.notes.emplace_back(text, color);
 }
 
+namespace detail {
+bool plot_open() { return g.open; }
+void defer(Deferred d) {
+  if (g.open) g.deferred.push_back(std::move(d));
+}
+}  // namespace detail
+
 PlotInput EndPlot() {
   PlotInput in;
   if (!g.open) return in;
@@ -287,6 +300,10 @@ PlotInput EndPlot() {
     dl->AddText(v2(r.x + r.w - ImGui::CalcTextSize(buf).x - 4, g.frame.y + 1), kCursor2Color, buf);
   }
   draw_ticks(dl, T, !s.lanes, s.show_x_ticks);
+  if (s.x_label[0]) {
+    const ImVec2 ts = ImGui::CalcTextSize(s.x_label);
+    dl->AddText(v2(r.x + r.w - ts.x, r.y + r.h + kBottomMargin), rgb(210, 210, 210), s.x_label);
+  }
   dl->PushClipRect(a0, a1, true);
   for (const auto& sh : g.shades) {
     // intervals closer than a pixel merge into one rectangle (one blended pass per pixel)
@@ -331,6 +348,7 @@ PlotInput EndPlot() {
     dl->PushClipRect(a0, a1, true);
   }
   for (const auto& l : g.lines) draw_line(dl, T, l);
+  for (const auto& d : g.deferred) d(T);
   for (const auto& h : g.hlines) {
     const float row = static_cast<float>(T.y_row(h.y));
     dl->AddRectFilled(v2(r.x, row), v2(r.x + r.w, row + 1), h.color);
@@ -364,6 +382,7 @@ PlotInput EndPlot() {
     float ly = r.y + 3;
     char buf[160], va[24], vb[24], vd[24];
     for (const auto& l : g.lines) {
+      if (l.label.rfind("##", 0) == 0) continue;  // ImGui's convention: a hidden label
       std::string text = l.label;
       if (l.at_a) fmt_value(va, sizeof va, *l.at_a), text += std::string("  A ") + va;
       if (l.at_b) fmt_value(vb, sizeof vb, *l.at_b), text += std::string("  B ") + vb;

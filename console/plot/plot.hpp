@@ -5,6 +5,7 @@
 // into actions, so a click and a script line do the same thing. This header does not include ImGui.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -32,6 +33,7 @@ struct PlotSpec {
   std::optional<double> cursor2_t;  // cursor B, s
   bool lanes = false;     // a state-lane plot: y is lane index, no y ticks
   bool show_x_ticks = true;
+  const char* x_label = "";  // drawn under the x ticks, right-aligned (figures)
 };
 
 struct EventMark {
@@ -58,7 +60,7 @@ struct PlotInput {
 };
 
 bool BeginPlot(const PlotSpec& spec);
-// A line through (t[i], map(v[i])), decimated per pixel column; its zero-order-hold value at the
+// A line through (t[i], map(v[i])); a label starting with "##" stays out of the legend, decimated per pixel column; its zero-order-hold value at the
 // cursors goes to the legend. Integer thicknesses take ImGui's textured-line fast path.
 void PlotLine(const char* label, std::span<const double> t, std::span<const float> v, Color color,
               ValueMap map = {}, float thickness = 2.0f, const MinMaxIndex* index = nullptr);
@@ -76,6 +78,39 @@ void PlotEvents(std::span<const EventMark> events);
 // A line of text in the legend box (for panels whose readout is not one line item).
 void PlotNote(const std::string& text, Color color);
 PlotInput EndPlot();
+
+// Items for figures whose x is not time (plot_items.cpp): drawn after the lines, in declaration
+// order, with the plot's Transform; never part of the y autoscale (give such plots a y range).
+struct XY {
+  double x = 0, y = 0;
+};
+struct Box {
+  double x0 = 0, x1 = 0, y0 = 0, y1 = 0;  // data units
+  Color color = 0;
+};
+enum class Marker { circle, open_circle, square, star };
+// Markers of `size_px` radius at each point.
+void PlotScatter(std::span<const XY> pts, Color color, Marker marker = Marker::circle, float size_px = 4.0f);
+// A vertical error bar per point: from lo[i] to hi[i] at x[i], with caps `cap_px` wide. The bar is
+// `thickness_px` wide, starting at column Transform::x_col(x) (what the pixel tests predict).
+void PlotErrorBars(std::span<const double> x, std::span<const double> lo, std::span<const double> hi, Color color,
+                   float cap_px = 4.0f, float thickness_px = 1.0f);
+// Filled data-space rectangles, each its own colour (region maps).
+void PlotBoxes(std::span<const Box> boxes);
+// A polyline through data points in their order (paths on a map; no decimation), optionally closed
+// and filled (convex polygons).
+void PlotPath(std::span<const XY> pts, Color color, float thickness = 2.0f, bool closed = false, Color fill = 0);
+// A vertical line at x over the plot's height, with a label at its bottom (the legend is at the top).
+void PlotVLine(double x, Color color, const char* label = "");
+// Text at a data point (its top-left corner), offset by (dx, dy) pixels.
+void PlotText(double x, double y, const std::string& text, Color color, float dx_px = 0, float dy_px = 0);
+
+namespace detail {
+// The hook plot_items.cpp uses: a draw call run by EndPlot with the plot's Transform.
+using Deferred = std::function<void(const Transform&)>;
+bool plot_open();
+void defer(Deferred d);
+}  // namespace detail
 
 // Palette shared by panels (readable on the dark background).
 Color palette(int i);
