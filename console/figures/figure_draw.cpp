@@ -137,6 +137,16 @@ plot::Range time_range(const TrialSeries& a, const TrialSeries* b = nullptr) {
   return {lo, hi > lo ? hi : lo + 1};
 }
 
+// A fixed y range over the series with a quarter of it free at the top, where the legend sits.
+plot::Range with_headroom(std::initializer_list<const std::vector<float>*> series, double also) {
+  double lo = also, hi = also;
+  for (const auto* v : series)
+    for (float x : *v)
+      if (std::isfinite(x)) lo = std::min<double>(lo, x), hi = std::max<double>(hi, x);
+  const double span = hi - lo > 1e-9 ? hi - lo : 1.0;
+  return {lo - 0.05 * span, hi + 0.35 * span};
+}
+
 std::string who(const TrialSeries& s) {
   return fmt::format("{} (trial {}, seed {}, {})", s.cadence == "settle" ? "climb-settle" : "continuous", s.trial_id,
                      s.seed, s.outcome);
@@ -149,6 +159,8 @@ void fig9(const FigPair& f, float h, PlotTransforms* out) {
   a.title = "Figure 9 (a): body pitch (IMU), deg, + nose down";
   a.height_px = h / 2;
   a.x = x;
+  a.y_auto = false;
+  a.y = with_headroom({&f.continuous.pitch_deg, &f.settle.pitch_deg}, f.continuous.nose_down_deg);
   if (plot::BeginPlot(a)) {
     for (const TrialSeries* s : {&f.continuous, &f.settle}) {
       const plot::Color col = s->cadence == "settle" ? kSettleColor : kContinuousColor;
@@ -166,6 +178,8 @@ void fig9(const FigPair& f, float h, PlotTransforms* out) {
   b.x_label = "trial time, s";
   b.height_px = h / 2;
   b.x = x;
+  b.y_auto = false;
+  b.y = with_headroom({&f.continuous.forward_m, &f.settle.forward_m}, 0.0);
   if (plot::BeginPlot(b)) {
     for (const TrialSeries* s : {&f.continuous, &f.settle})
       plot::PlotLine(who(*s).c_str(), span(s->t_s), span(s->forward_m),
@@ -181,6 +195,8 @@ void feet(const TrialSeries& s, const char* id, const char* title, float h, bool
   spec.title = title;
   spec.height_px = h;
   spec.x = time_range(s);
+  spec.y_auto = false;
+  spec.y = with_headroom({&s.foot_force[0], &s.foot_force[1], &s.foot_force[2], &s.foot_force[3]}, s.contact_threshold);
   if (x_label) spec.x_label = "trial time, s";
   if (!plot::BeginPlot(spec)) return;
   std::vector<plot::Interval> iv;

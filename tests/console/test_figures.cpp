@@ -4,7 +4,10 @@
 // API and the report, the Wilson bounds are compared with R, and Figure 7's PNG is checked at the
 // pixels its own plot transform predicts.
 #include <fmt/format.h>
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -83,17 +86,42 @@ double d(const Row& r, const char* k) { return std::stod(r.at(k)); }
 float f32(const Row& r, const char* k) { return std::stof(r.at(k)); }
 std::int64_t i64(const Row& r, const char* k) { return std::stoll(r.at(k)); }
 
+// ctest runs every test case in a process of its own: the campaign is recorded once per build of
+// `s2d` into the build folder (under a lock, renamed into place whole) and reused, read-only.
+std::string shared_store() {
+  const fs::path store = fs::path(S2D_BINARY_DIR) / "tests" / "figures-fixture.sqlite";
+  fs::create_directories(store.parent_path());
+  const auto fresh = [&] {
+    std::error_code ec;
+    return fs::exists(store, ec) && fs::last_write_time(store, ec) >= fs::last_write_time(S2D_CLI, ec);
+  };
+  if (fresh()) return store.string();
+  const int lock = ::open((store.string() + ".lock").c_str(), O_CREAT | O_RDWR, 0644);
+  ::flock(lock, LOCK_EX);
+  if (!fresh()) {
+    const fs::path tmp = store.string() + fmt::format(".{}.tmp", ::getpid());
+    fs::remove(tmp);
+    const CliRun a = run(fmt::format("campaign run --preset ablation --n-per-cell 2 --jobs 2 --quiet --name abl --db {}",
+                                     tmp.string()));
+    const CliRun e = run(fmt::format("campaign run --preset e2e --n-per-cell 1 --jobs 1 --quiet --name e2e --db {}",
+                                     tmp.string()));
+    EXPECT_EQ(a.code, 0) << a.out;
+    EXPECT_EQ(e.code, 0) << e.out;
+    if (a.code == 0 && e.code == 0) fs::rename(tmp, store);
+  }
+  ::flock(lock, LOCK_UN);
+  ::close(lock);
+  return fresh() ? store.string() : std::string();
+}
+
 class Figures : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = fs::temp_directory_path() / fmt::format("s2d-figures-{}", ::getpid());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    db_ = (dir_ / "trials.sqlite").string();
-    const CliRun a = run(fmt::format("campaign run --preset ablation --n-per-cell 2 --jobs 2 --quiet --name abl --db {}", db_));
-    ASSERT_EQ(a.code, 0) << a.out;
-    const CliRun e = run(fmt::format("campaign run --preset e2e --n-per-cell 1 --jobs 1 --quiet --name e2e --db {}", db_));
-    ASSERT_EQ(e.code, 0) << e.out;
+    db_ = shared_store();
+    ASSERT_FALSE(db_.empty());
     const CliRun f = run(fmt::format("figures --db {} --out {} --grid 11 --size 1000x700", db_, (dir_ / "out").string()));
     ASSERT_EQ(f.code, 0) << f.out;
     cli_out_ = f.out;
@@ -242,6 +270,14 @@ TEST_F(Figures, Fig9And10AreTheRepresentativeTrialsRows) {
     EXPECT_EQ(d(pitch.front(), "forward_m"), 0.0);
     const StairTraceLabel label = stair_trace_label(tel);
     EXPECT_NEAR(d(p, "four_foot_dwell_s"), label.four_foot_dwell_s, 1e-12);
+    // the shaded dwell stretch (Figure 10) is the one the criterion measured
+    const auto f10 = read_csv(out("fig10-pair.csv"));
+    const auto mine = std::find_if(f10.begin(), f10.end(), [&](const Row& r) { return i64(r, "trial_id") == id; });
+    ASSERT_NE(mine, f10.end());
+    if (label.four_foot_dwell_s > 0)
+      EXPECT_NEAR(d(*mine, "dwell_t1_s") - d(*mine, "dwell_t0_s"), label.four_foot_dwell_s, 1e-9);
+    else
+      EXPECT_EQ(mine->at("dwell_t0_s"), "");
   }
   EXPECT_NE(pair[0].at("cadence"), pair[1].at("cadence"));
 }
