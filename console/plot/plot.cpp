@@ -456,6 +456,8 @@ PlotInput EndPlot() {
   dl->PopClipRect();
   if (hovered_event) ImGui::SetTooltip("%.3f s  %s\n%s", hovered_event->t_s, hovered_event->kind.c_str(),
                                        hovered_event->detail.c_str());
+  else if (g.hovered && !s.lanes && s.x_label[0])  // a figure: x is not time
+    ImGui::SetTooltip("x %.4g\ny %.4g", in.hover_t, in.hover_y);
   else if (g.hovered && !s.lanes)
     ImGui::SetTooltip("t %.3f s\ny %.4g", in.hover_t, in.hover_y);
   return in;
