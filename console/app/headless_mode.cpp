@@ -7,6 +7,7 @@
 #include "console/app/actions.hpp"
 #include "console/app/gl_render.hpp"
 #include "console/app/run_modes.hpp"
+#include "console/app/study_actions.hpp"
 
 namespace s2d::console {
 
@@ -21,6 +22,10 @@ int run_headless(AppState& s, const ConsoleOptions& o, std::optional<ScriptRunne
   const auto shot = [&](const std::string& path) {
     wait_loaded(s);
     for (int i = 0; i < kSettleFrames; ++i) r.frame(s, kFrameDt_s);
+    if (s.study) {  // a study panel opened its view in those frames: wait for its figures
+      wait_study(s);
+      for (int i = 0; i < kSettleFrames; ++i) r.frame(s, kFrameDt_s);
+    }
     write_png(r.pixels(), path);
     std::cout << "s2d-console: wrote " << path << "\n";
   };
