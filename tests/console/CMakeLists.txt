@@ -24,9 +24,12 @@ add_executable(console_record_fixture record_fixture_main.cpp)
 target_link_libraries(console_record_fixture PRIVATE s2d_console_test_support)
 
 # `s2d figures` and the study view against a small real campaign recorded by the built `s2d`.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 s2d_add_test(test_console_figures
-  SOURCES test_figures.cpp
-  LIBS s2d_figures_files s2d_console_app s2d_report s2d_feasibility s2d_labels opencv_imgcodecs fmt::fmt
+  SOURCES test_figures.cpp test_plot_items.cpp
+  LIBS s2d_figures_files s2d_console_app s2d_report s2d_feasibility s2d_labels opencv_imgcodecs PkgConfig::IMGUI
+       fmt::fmt
   TIMEOUT 300)
 target_compile_definitions(test_console_figures PRIVATE S2D_CLI="$<TARGET_FILE:s2d>")
 add_dependencies(test_console_figures s2d)
