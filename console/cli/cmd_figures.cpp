@@ -63,7 +63,9 @@ void run(const FiguresOptions& o, CommandResult& result) {
     for (const auto& c : f.csvs) std::printf(" %s", c.c_str());
     std::printf("\n");
   }
-  for (const auto& [name, why] : set.skipped) std::printf("skipped %s: %s\n", name.c_str(), why.c_str());
+  for (const auto& name : figures::figure_names())
+    if (const auto why = set.skipped.find(name); why != set.skipped.end())
+      std::printf("skipped %s: %s\n", name.c_str(), why->second.c_str());
   std::printf("%zu figures from %lld trials: data %.2f s, drawing %.2f s\n", written.size(),
               static_cast<long long>(set.trials_read), std::chrono::duration<double>(t1 - t0).count(),
               std::chrono::duration<double>(t2 - t1).count());
