@@ -31,5 +31,6 @@ s2d_add_test(test_console_figures
   LIBS s2d_figures_files s2d_console_app s2d_report s2d_feasibility s2d_labels opencv_imgcodecs PkgConfig::IMGUI
        fmt::fmt
   TIMEOUT 300)
-target_compile_definitions(test_console_figures PRIVATE S2D_CLI="$<TARGET_FILE:s2d>")
-add_dependencies(test_console_figures s2d)
+target_compile_definitions(test_console_figures PRIVATE S2D_CLI="$<TARGET_FILE:s2d>"
+                                                     S2D_CONSOLE="$<TARGET_FILE:s2d-console>")
+add_dependencies(test_console_figures s2d s2d-console)

@@ -397,6 +397,30 @@ TEST_F(Figures, BadValuesAndExistingFilesAreRefused) {
   EXPECT_FALSE(fs::exists(dir_ / "x"));
 }
 
+// The study view from a script, as `s2d-console --headless --actions` runs it: the study line waits
+// for the figures, and a figure the view does not have is refused naming the script's line.
+TEST_F(Figures, StudyScriptLines) {
+  const fs::path script = dir_ / "study.actions";
+  std::ofstream(script) << "at 0 layout study\nat 0.1 study campaign=abl figure=fig9\nat 0.2 screenshot "
+                        << (dir_ / "study.png").string() << "\nat 0.3 quit\n";
+  const std::string console = std::string(S2D_CONSOLE) + " --db " + db_ + " --headless --size 1200x800 --actions ";
+  FILE* p = popen((console + script.string() + " 2>&1").c_str(), "r");
+  std::string out;
+  char buf[512];
+  while (p && fgets(buf, sizeof buf, p)) out += buf;
+  int st = pclose(p);
+  EXPECT_EQ(WEXITSTATUS(st), 0) << out;
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "study.png")) << out;
+  std::ofstream(script) << "at 0 study figure=fig2\n";
+  p = popen((console + script.string() + " 2>&1").c_str(), "r");
+  out.clear();
+  while (p && fgets(buf, sizeof buf, p)) out += buf;
+  st = pclose(p);
+  EXPECT_NE(WEXITSTATUS(st), 0) << out;
+  EXPECT_NE(out.find(":1: study: figure 'fig2' is not one of fig1 | fig5 | fig7 | fig8 | fig9 | fig10"), std::string::npos)
+      << out;
+}
+
 // The study view: the same figures from the store, re-read when trials arrive.
 TEST_F(Figures, StudyViewShowsTheFiguresAndFollowsNewTrials) {
   const std::string copy = (dir_ / "study.sqlite").string();
