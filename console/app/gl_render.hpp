@@ -47,7 +47,7 @@ class HeadlessRenderer {
 
   // One frame of draw_frame(s) into the FBO; dt_s is the frame's ImGui delta time.
   void frame(AppState& s, double dt_s = 1.0 / 60.0);
-  // One frame of any UI (the blind coder's), drawn by `draw` between NewFrame and Render.
+  // One frame of any UI (the blind coder's, `s2d figures`' figures), drawn by `draw` between NewFrame and Render.
   void frame_with(const std::function<void()>& draw, double dt_s = 1.0 / 60.0);
   // The renderer's image texture, for a frame drawn by frame_with (see RoiTexture::get_rgba).
   void* texture_rgba(std::size_t index, int width, int height, const std::uint8_t* rgba) {

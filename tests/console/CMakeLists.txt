@@ -37,3 +37,15 @@ target_compile_definitions(test_console_blind PRIVATE S2D_CONSOLE="$<TARGET_FILE
 add_dependencies(test_console_blind s2d-console)
 add_executable(blind_store_fixture blind_store_main.cpp)
 target_link_libraries(blind_store_fixture PRIVATE s2d_console_blind_support)
+
+# `s2d figures` and the study view against a small real campaign recorded by the built `s2d`.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+s2d_add_test(test_console_figures
+  SOURCES test_figures.cpp test_plot_items.cpp
+  LIBS s2d_figures_files s2d_console_app s2d_report s2d_feasibility s2d_labels opencv_imgcodecs PkgConfig::IMGUI
+       fmt::fmt
+  TIMEOUT 300)
+target_compile_definitions(test_console_figures PRIVATE S2D_CLI="$<TARGET_FILE:s2d>"
+                                                     S2D_CONSOLE="$<TARGET_FILE:s2d-console>")
+add_dependencies(test_console_figures s2d s2d-console)
