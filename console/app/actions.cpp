@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "console/app/label_actions.hpp"
 #include "db/store/trial_store.hpp"
 #include "shared/core/error.hpp"
 
@@ -27,6 +28,7 @@ AppState open_app(const std::string& db_path, const std::string& layout_dir) {
   s.layouts = load_layout_dir(layout_dir);
   if (s.layouts.empty()) throw ConfigError(fmt::format("{}: no layout files (*.json)", layout_dir));
   s.layout = s.layouts.count("stair") ? s.layouts.at("stair") : s.layouts.begin()->second;
+  s.labelling.operator_name = login_user_name();  // s2d-console's --operator replaces it
   refresh_trials(s);
   return s;
 }
@@ -71,6 +73,7 @@ void select_trial(AppState& s, std::int64_t id) {
   s.view = trial_extent(s);
   s.cursor_t = s.view.min;
   s.fit_pending = true;
+  reload_annotations(s);
   s.status = fmt::format("trial {} ({} {}, seed {})", id, d.info.kind, db::to_string(d.info.status), d.info.seed);
   for (const auto& n : d.context.notes) s.status += "; " + n;
   s.status_error = false;

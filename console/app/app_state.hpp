@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "console/app/label_state.hpp"
 #include "console/app/layout.hpp"
 #include "console/model/overlay.hpp"
 #include "console/model/trial_index.hpp"
@@ -57,6 +58,7 @@ struct AppState {
   std::map<std::string, PanelView> panels;
 
   std::optional<Overlay> overlay;  // the browser's trials aligned on an event (overlay_actions.hpp)
+  LabelState labelling;            // outcome prompt, annotations, agreement (label_actions.hpp)
 
   std::string status;  // the last action's message (errors in red)
   bool status_error = false;

@@ -53,6 +53,7 @@ void draw_menu(AppState& s, Actions& act) {
     if (ImGui::MenuItem("Clear cursor B", nullptr, false, s.cursor2_t.has_value()))
       act.push_back([](AppState& st) { set_cursor2(st, std::nullopt); });
     ImGui::Separator();
+    draw_label_menu(s, act);
     ImGui::Separator();
     if (ImGui::MenuItem("Export visible range as CSV", nullptr, false, s.selected_trial.has_value()))
       act.push_back([](AppState& st) { export_visible_csv(st, default_csv_path(st)); });
@@ -81,7 +82,7 @@ void draw_menu(AppState& s, Actions& act) {
       }
     ImGui::EndMenu();
   }
-  ImGui::TextDisabled("  drag: pan   wheel: zoom   right-drag: box zoom   click: cursor A   shift/right-click: cursor B   "
+  ImGui::TextDisabled("  drag: pan   ctrl-drag: annotate   N: note at A   wheel: zoom   right-drag: box zoom   click: cursor A   shift/right-click: cursor B   "
                       "double-click: fit");
   ImGui::EndMenuBar();
 }
@@ -147,7 +148,10 @@ void draw_frame(AppState& s, const UiServices& services) {
   Actions actions;
   {
     draw_menu(s, actions);
-    handle_keys(actions);
+    if (s.labelling.outcome_prompt || s.labelling.annotation_form)
+      handle_label_keys(s, actions);  // 1-9 and Esc answer the prompt; the view's keys wait
+    else
+      handle_keys(actions), handle_label_keys(s, actions);
     const float status_h = ImGui::GetTextLineHeightWithSpacing() + 2;
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float body_h = avail.y - status_h;
@@ -164,6 +168,7 @@ void draw_frame(AppState& s, const UiServices& services) {
     if (c.data && c.data->events_ready.load(std::memory_order_acquire))
       for (const auto& e : c.data->events)
         c.events.push_back({e.t_s, to_string(e.kind), e.detail, event_color(e.kind)});
+    c.bands = annotation_bands(s);
     double total_w = 0;
     for (const auto& col : s.layout.columns) total_w += col.width;
     const float panels_w = avail.x - x_left;
@@ -192,6 +197,7 @@ void draw_frame(AppState& s, const UiServices& services) {
     draw_status(s);
   }
   ImGui::End();
+  draw_label_windows(s, actions);
   for (const auto& a : actions) {
     try {
       a(s);
@@ -239,6 +245,7 @@ void draw_browser(AppState& s, Actions& act, float width, float height) {
   int seed = static_cast<int>(f.seed.value_or(-1));
   ImGui::SetNextItemWidth(110);
   if (ImGui::InputInt("seed (-1 any)", &seed, 0)) f.seed = seed >= 0 ? std::optional<std::int64_t>(seed) : std::nullopt, changed = true;
+  if (ImGui::Checkbox("disagreements only", &f.disagreements_only)) changed = true;
   if (changed) act.push_back([f](AppState& st) { set_filter(st, f); });
 
   const std::vector<std::size_t> rows = browse(s.trials, s.filter, s.sort, s.sort_ascending);
@@ -246,7 +253,7 @@ void draw_browser(AppState& s, Actions& act, float width, float height) {
   const ImGuiTableFlags flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_ScrollX | ImGuiTableFlags_RowBg |
                                 ImGuiTableFlags_Sortable | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_Resizable;
   const float table_h = std::max(50.0f, height - ImGui::GetCursorPosY());
-  if (!ImGui::BeginTable("trials", 10, flags | ImGuiTableFlags_SizingFixedFit, ImVec2(0, table_h))) return;
+  if (!ImGui::BeginTable("trials", 12, flags | ImGuiTableFlags_SizingFixedFit, ImVec2(0, table_h))) return;
   ImGui::TableSetupScrollFreeze(1, 1);
   // labels next to the trial's identity; campaign last (long names)
   struct Col {
@@ -259,11 +266,13 @@ void draw_browser(AppState& s, Actions& act, float width, float height) {
                              {"Hz", SortKey::rate},
                              {"seed", SortKey::seed},
                              {"status", SortKey::status},
+                             {"!=", SortKey::disagreement},
                              {"trace", SortKey::trace_criterion},
                              {"truth", SortKey::ground_truth},
                              {"operator", SortKey::operator_label},
+                             {"blind coders", SortKey::blind_coder},
                              {"campaign", SortKey::campaign}};
-  for (int i = 0; i < 10; ++i)
+  for (int i = 0; i < 12; ++i)
     ImGui::TableSetupColumn(cols[i].head,
                             i == 0 ? (ImGuiTableColumnFlags_DefaultSort | ImGuiTableColumnFlags_PreferSortDescending) : 0,
                             0.0f, static_cast<ImGuiID>(cols[i].key));
@@ -285,19 +294,34 @@ void draw_browser(AppState& s, Actions& act, float width, float height) {
       act.push_back([tid = r.info.id](AppState& st) { select_trial(st, tid); });
     const std::string rate_s = r.rate_hz ? fmt::format("{:g}", *r.rate_hz) : "";
     const std::string seed_s = fmt::format("{}", r.info.seed);
-    const std::string cells[] = {r.info.kind,
-                                 r.cadence,
-                                 rate_s,
-                                 seed_s,
-                                 db::to_string(r.info.status),
-                                 r.label("trace_criterion"),
-                                 r.label("ground_truth"),
-                                 r.label("operator"),
-                                 r.info.campaign.empty() ? std::string() : r.info.campaign + " " + r.info.cell_key};
+    const std::string cells[] = {r.info.kind, r.cadence, rate_s, seed_s, db::to_string(r.info.status)};
     for (const auto& cell : cells) {
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(cell.c_str());
     }
+    // label sources side by side; a red mark where their current labels disagree
+    ImGui::TableNextColumn();
+    if (r.disagreement) {
+      const ImVec2 p = ImGui::GetCursorScreenPos();
+      const float h = ImGui::GetTextLineHeight();
+      ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(p.x + 2, p.y + 2), ImVec2(p.x + h - 2, p.y + h - 2),
+                                                kDisagreementColor);
+      ImGui::Dummy(ImVec2(h, h));
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("the label sources disagree on this trial");
+    }
+    for (const char* src : {"trace_criterion", "ground_truth"}) {
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(r.label(src).c_str());
+    }
+    ImGui::TableNextColumn();
+    if (r.label("operator").empty())
+      ImGui::TextColored(ImVec4(1.0f, 0.62f, 0.2f, 1), "unlabelled");  // a skipped or never-asked trial
+    else
+      ImGui::TextUnformatted(r.label("operator").c_str());
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(r.blind_coders().c_str());
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(r.info.campaign.empty() ? "" : (r.info.campaign + " " + r.info.cell_key).c_str());
   }
   ImGui::EndTable();
 }

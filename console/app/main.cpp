@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     std::optional<ScriptRunner> script;
     if (!o->actions.empty()) script.emplace(load_script(o->actions));
     AppState s = open_app(o->db, o->layout_dir);
+    s.labelling.operator_name = o->operator_name;
     if (o->trial) select_trial(s, *o->trial);
     if (!o->layout.empty()) {
       try {

@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
@@ -40,6 +41,7 @@ std::optional<ConsoleOptions> parse_options(int argc, char** argv) {
   app.add_option("--layout", o.layout, "Layout name (default: the trial kind's)");
   app.add_option("--layout-dir", o.layout_dir, "Layout folder (default: assets/layouts)");
   app.add_option("--actions", o.actions, "Run this timed script of UI actions");
+  app.add_option("--operator", o.operator_name, "Operator name for labels and annotations (default: $USER)");
   app.add_flag("--bench", o.bench, "Benchmark: synthetic trial, open time, panning frame rate, memory");
   app.add_option("--bench-minutes", o.bench_minutes, "Benchmark trial length, minutes (default 10)");
   app.add_option("--bench-rate", o.bench_rate_hz, "Benchmark telemetry rate, Hz (default 500)");
@@ -71,6 +73,14 @@ std::optional<ConsoleOptions> parse_options(int argc, char** argv) {
       throw std::invalid_argument(fmt::format("--bench-rate: {} is outside [1, 2000]", o.bench_rate_hz));
     return o;
   }
+  if (!app.count("--operator")) {
+    for (const char* v : {"USER", "LOGNAME"})
+      if (const char* u = std::getenv(v); u && *u && o.operator_name.empty()) o.operator_name = u;
+    if (o.operator_name.empty())
+      throw std::invalid_argument("--operator: not given and neither USER nor LOGNAME is set (name the operator)");
+  }
+  if (o.operator_name.empty() || o.operator_name.find_first_not_of(" \t") == std::string::npos)
+    throw std::invalid_argument("--operator: the operator's name must not be empty");
   if (o.db.empty()) throw std::invalid_argument("--db: required (the trial store to open; created if missing)");
   if (!o.screenshot.empty() && !o.headless)
     throw std::invalid_argument("--screenshot: needs --headless (in a window, use an actions file's 'screenshot')");

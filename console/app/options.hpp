@@ -16,6 +16,7 @@ struct ConsoleOptions {
   std::string layout;               // --layout NAME
   std::string actions;              // --actions FILE
   std::string layout_dir;           // --layout-dir DIR (default assets/layouts)
+  std::string operator_name;        // --operator NAME: coder of operator labels (default: the login user)
   bool bench = false;               // --bench
   double bench_minutes = 10.0;      // --bench-minutes
   double bench_rate_hz = 500.0;     // --bench-rate

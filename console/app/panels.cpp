@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "console/app/actions.hpp"
+#include "console/app/label_actions.hpp"
 #include "console/app/panels.hpp"
 #include "console/plot/readout.hpp"
 
@@ -37,6 +38,7 @@ void apply(AppState& s, const std::string& panel, const plot::PlotInput& in) {
   if (in.set_cursor2_t) set_cursor2(s, *in.set_cursor2_t);
   if (in.box_x && in.box_x->span() > 1e-4) zoom(s, in.box_x->min, in.box_x->max);
   if (in.box_y && in.box_y->span() > 0) set_panel_y(s, panel, in.box_y->min, in.box_y->max);
+  if (in.annotate_x) begin_annotation(s, in.annotate_x->min, in.annotate_x->max);
 }
 
 plot::PlotSpec spec_for(const PanelContext& c, const PanelSpec& p, const char* title, float height) {
@@ -57,6 +59,7 @@ plot::PlotSpec spec_for(const PanelContext& c, const PanelSpec& p, const char* t
 
 void finish(PanelContext& c, const PanelSpec& p) {
   plot::PlotEvents(c.events);
+  plot::PlotBands(c.bands);
   const plot::PlotInput in = plot::EndPlot();
   c.s.report.plots[p.id] = in.transform;
   c.actions.push_back([in, id = p.id](AppState& s) { apply(s, id, in); });
@@ -284,6 +287,10 @@ void draw_panel(PanelContext& c, const PanelSpec& p, float width, float height) 
     draw_overlay(c, p, height);
     return;
   }
+  if (p.kind == PanelKind::agreement) {  // the whole store: needs none open
+    draw_agreement(c, p, width, height);
+    return;
+  }
   if (!c.data) {
     ImGui::TextDisabled("%s: no trial open (pick one in the browser)", p.id.c_str());
     return;
@@ -299,7 +306,8 @@ void draw_panel(PanelContext& c, const PanelSpec& p, float width, float height) 
     case PanelKind::roi: draw_roi(c, p, width, height); break;
     case PanelKind::map: draw_map(c, p, width, height); break;
     case PanelKind::events: draw_events(c, p, height); break;
-    case PanelKind::overlay: break;  // drawn above
+    case PanelKind::overlay:
+    case PanelKind::agreement: break;  // drawn above
   }
 }
 

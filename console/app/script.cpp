@@ -10,6 +10,7 @@
 
 #include "console/app/actions.hpp"
 #include "console/app/export_actions.hpp"
+#include "console/app/label_script.hpp"
 #include "console/app/overlay_actions.hpp"
 #include "shared/core/error.hpp"
 
@@ -34,13 +35,23 @@ const std::map<std::string, VerbRule>& rules() {
       {"save-layout", {{}, {}, true}},
       {"panel-y", {{"panel"}, {"min", "max"}, true, true}},
       {"panel", {{"panel", "visible"}, {}}},
-      {"filter", {{}, {"campaign", "kind", "cadence", "status", "rate", "seed", "source", "outcome"}}},
+      {"filter", {{}, {"campaign", "kind", "cadence", "status", "rate", "seed", "source", "outcome",
+                             "disagreements"}}},
       {"sort", {{"by"}, {"order"}}},
       {"screenshot", {{}, {}, true}},
       {"export-csv", {{}, {}, true}},
       {"backup", {{}, {}, true}},
       {"overlay", {{"channel", "align"}, {"by", "t0", "t1"}}},
       {"wait", {{}, {}}},
+      // labelling (label_script.hpp)
+      {"label-prompt", {{"trial"}, {}}},
+      {"label", {{}, {"key", "outcome"}, true, true}},
+      {"annotate", {{"t0", "t1", "kind"}, {"text"}}},
+      {"annotate-point", {{"kind"}, {"t", "text"}}},
+      {"annotate-edit", {{"id"}, {"t0", "t1", "kind", "text"}}},
+      {"annotate-remove", {{"id"}, {}}},
+      {"agreement", {{}, {}}},
+      {"open-disagreement", {{"trial"}, {}}},
       {"quit", {{}, {}}},
   };
   return r;
@@ -68,8 +79,8 @@ void check_values(const ScriptStep& s) {
     if (k == "trial" || k == "seed") {
       if (integer(w, k, v) < 0) throw ConfigError(fmt::format("{}: {}: must be >= 0, found {}", w, k, v));
     }
-    if (k == "visible" && v != "true" && v != "false")
-      throw ConfigError(fmt::format("{}: visible: expected true or false, found '{}'", w, v));
+    if ((k == "visible" || k == "disagreements") && v != "true" && v != "false")
+      throw ConfigError(fmt::format("{}: {}: expected true or false, found '{}'", w, k, v));
     if (k == "order" && v != "asc" && v != "desc")
       throw ConfigError(fmt::format("{}: order: expected asc or desc, found '{}'", w, v));
     const auto one_of = [&](std::initializer_list<const char*> allowed) {
@@ -126,7 +137,19 @@ std::vector<ScriptStep> parse_script(const std::string& text, const std::string&
     if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
     std::istringstream ws(line);
     std::vector<std::string> tok;
-    for (std::string t; ws >> t;) tok.push_back(t);
+    for (std::string t; ws >> t;) {
+      // key="several words": one token, the quotes dropped
+      const auto q = t.find("=\"");
+      if (q != std::string::npos) {
+        while (!(t.size() >= q + 3 && t.back() == '"')) {
+          std::string more;
+          if (!(ws >> more)) throw ConfigError(fmt::format("{}:{}: a quoted value is not closed: {}", file, n, t));
+          t += " " + more;
+        }
+        t = t.substr(0, q + 1) + t.substr(q + 2, t.size() - q - 3);
+      }
+      tok.push_back(t);
+    }
     if (tok.empty()) continue;
     ScriptStep s;
     s.where = fmt::format("{}:{}", file, n);
@@ -167,6 +190,7 @@ std::vector<ScriptStep> parse_script(const std::string& text, const std::string&
     if (rule->second.word && !rule->second.word_optional && s.word.empty())
       throw ConfigError(fmt::format("{}: {}: missing its argument", s.where, s.verb));
     check_values(s);
+    check_label_step(s);
     out.push_back(std::move(s));
   }
   return out;
@@ -201,6 +225,7 @@ void run_step(AppState& s, const ScriptStep& st, const ScriptRunner::Screenshot&
       f.campaign = get("campaign"), f.kind = get("kind"), f.cadence = get("cadence"), f.status = get("status");
       f.label_source = get("source"), f.label_outcome = get("outcome");
       if (st.args.count("rate")) f.rate_hz = num("rate");
+      f.disagreements_only = st.args.count("disagreements") && st.args.at("disagreements") == "true";
       if (st.args.count("seed")) f.seed = integer(st.where, "seed", st.args.at("seed"));
       set_filter(s, f);
     } else if (st.verb == "sort") {
@@ -217,7 +242,8 @@ void run_step(AppState& s, const ScriptStep& st, const ScriptRunner::Screenshot&
       show_overlay(s, st.args.at("channel"), st.args.at("align"), st.args.count("by") ? st.args.at("by") : "cadence",
                    opt("t0"), opt("t1"));
     }
-    else if (st.verb == "wait") wait_loaded(s);
+    else if (run_label_step(s, st)) {
+    } else if (st.verb == "wait") wait_loaded(s);
     else if (st.verb == "quit") quit(s);
   } catch (const ConfigError& e) {
     throw ConfigError(fmt::format("{}: {}", st.where, e.what()));

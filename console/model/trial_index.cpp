@@ -14,6 +14,23 @@ std::string TrialRow::label(const std::string& source) const {
   return it == labels.end() ? "" : it->second;
 }
 
+std::string TrialRow::blind_coders() const {
+  std::string out;
+  for (const auto& [rater, outcome] : raters)
+    if (rater.rfind("blind_coder:", 0) == 0) out += (out.empty() ? "" : ", ") + rater.substr(12) + ": " + outcome;
+  return out;
+}
+
+bool labels_disagree(const std::map<std::string, std::string>& raters) {
+  const std::string* first = nullptr;
+  for (const auto& [rater, outcome] : raters) {
+    if (rater == "trace_pitch_only" || outcome == "unscorable") continue;
+    if (first && *first != outcome) return true;
+    if (!first) first = &outcome;
+  }
+  return false;
+}
+
 std::vector<TrialRow> load_trial_rows(const db::TrialStore& store) {
   std::vector<TrialRow> out;
   // what a configuration that does not name them ran with: the shipped parameters
@@ -42,7 +59,9 @@ std::vector<TrialRow> load_trial_rows(const db::TrialStore& store) {
     for (const auto& l : store.current_labels(info.id)) {
       auto& v = r.labels[l.source];
       v = v.empty() ? l.outcome : v + "/" + l.outcome;
+      r.raters[l.source == "blind_coder" ? "blind_coder:" + l.coder : l.source] = l.outcome;
     }
+    r.disagreement = labels_disagree(r.raters);
     r.info = std::move(info);
     out.push_back(std::move(r));
   }
@@ -51,7 +70,8 @@ std::vector<TrialRow> load_trial_rows(const db::TrialStore& store) {
 
 const std::vector<std::string>& sort_key_names() {
   static const std::vector<std::string> n{"id",     "campaign",        "kind",         "cadence",  "rate",
-                                          "seed",   "status",          "trace_criterion", "ground_truth", "operator"};
+                                          "seed",   "status",          "trace_criterion", "ground_truth", "operator",
+                                          "blind_coder", "disagreement"};
   return n;
 }
 
@@ -69,6 +89,7 @@ bool matches(const TrialRow& r, const TrialFilter& f) {
   if (!f.status.empty() && db::to_string(r.info.status) != f.status) return false;
   if (f.rate_hz && (!r.rate_hz || std::fabs(*r.rate_hz - *f.rate_hz) > 1e-9)) return false;
   if (f.seed && r.info.seed != *f.seed) return false;
+  if (f.disagreements_only && !r.disagreement) return false;
   if (!f.label_source.empty()) {
     const std::string v = r.label(f.label_source);
     if (f.label_outcome == "none") return v.empty();
@@ -91,6 +112,8 @@ std::vector<std::size_t> browse(const std::vector<TrialRow>& rows, const TrialFi
       case SortKey::trace_criterion: return r.label("trace_criterion");
       case SortKey::ground_truth: return r.label("ground_truth");
       case SortKey::operator_label: return r.label("operator");
+      case SortKey::blind_coder: return r.blind_coders();
+      case SortKey::disagreement: return r.disagreement ? "1" : "0";
       default: return "";
     }
   };

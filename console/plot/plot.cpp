@@ -53,6 +53,7 @@ struct Context {
   std::vector<ShadeItem> shades;
   std::vector<LaneItem> lanes;
   std::vector<EventMark> events;
+  std::vector<BandMark> bands;
   std::vector<std::pair<std::string, Color>> notes;
 };
 Context g;
@@ -242,6 +243,12 @@ void PlotEvents(std::span<const EventMark> events) {
     if (e.t_s >= g.spec.x.min && e.t_s <= g.spec.x.max) g.events.push_back(e);
 }
 
+void PlotBands(std::span<const BandMark> bands) {
+  if (!g.open) return;
+  for (const auto& b : bands)
+    if (b.t1_s >= g.spec.x.min && b.t0_s <= g.spec.x.max) g.bands.push_back(b);
+}
+
 void PlotNote(const std::string& text, Color color) {
   if (g.open) g.notes.emplace_back(text, color);
 }
@@ -330,6 +337,19 @@ PlotInput EndPlot() {
     dl->AddText(v2(g.frame.x + 4, r.y + lane_h * (l.lane + 0.5f) - ts.y / 2), rgb(210, 210, 210), l.label.c_str());
     dl->PushClipRect(a0, a1, true);
   }
+  // annotations: the band from the column of t0 to that of t1 (a point: its column), edges opaque
+  const ImVec2 mouse = ImGui::GetIO().MousePos;
+  const BandMark* hovered_band = nullptr;
+  for (const auto& b : g.bands) {
+    const float x0 = static_cast<float>(T.x_col(b.t0_s)), x1 = static_cast<float>(T.x_col(b.t1_s));
+    const Color opaque = b.color | 0xFF000000u;
+    if (x1 > x0) {
+      dl->AddRectFilled(v2(x0, r.y), v2(x1 + 1, r.y + r.h), (b.color & 0x00FFFFFFu) | (kBandAlpha << 24));
+      dl->AddRectFilled(v2(x1, r.y), v2(x1 + 1, r.y + r.h), opaque);
+    }
+    dl->AddRectFilled(v2(x0, r.y), v2(x0 + 1, r.y + r.h), opaque);
+    if (g.hovered && mouse.x >= x0 - 2 && mouse.x <= x1 + 3) hovered_band = &b;
+  }
   for (const auto& l : g.lines) draw_line(dl, T, l);
   for (const auto& h : g.hlines) {
     const float row = static_cast<float>(T.y_row(h.y));
@@ -341,7 +361,6 @@ PlotInput EndPlot() {
     }
   }
   // events: a thin line and a tag at the top; hovering shows the detail
-  const ImVec2 mouse = ImGui::GetIO().MousePos;
   const EventMark* hovered_event = nullptr;
   for (const auto& e : g.events) {
     const float x = std::floor(T.x_to_px(e.t_s));
@@ -407,9 +426,20 @@ PlotInput EndPlot() {
     if (grabbed >= 0 && grabbed < static_cast<int>(g.hlines.size())) {
       in.dragged_line = g.hlines[static_cast<std::size_t>(grabbed)].id;
       in.dragged_y = T.px_to_y(mouse.y);
+    } else if (io.KeyCtrl) {
+      // Ctrl + drag marks an interval to annotate instead of panning (the press is MouseClickedPos)
+      const float c0 = io.MouseClickedPos[0].x;
+      if (std::fabs(mouse.x - c0) > 2)
+        dl->AddRectFilled(v2(std::min(c0, mouse.x), r.y), v2(std::max(c0, mouse.x), r.y + r.h), rgb(255, 255, 255, 40));
     } else if (ImGui::IsMouseDragging(0, 2.0f) && io.MouseDelta.x != 0) {
       in.pan_dt = -io.MouseDelta.x / r.w * s.x.span();
     }
+  }
+  if (ImGui::IsMouseReleased(0) && io.KeyCtrl && io.MouseDragMaxDistanceSqr[0] >= 9 &&
+      r.contains(io.MouseClickedPos[0].x, io.MouseClickedPos[0].y) && st->GetInt(grab_key, -1) < 0) {
+    const float c0 = io.MouseClickedPos[0].x;
+    const float a = std::clamp(std::min(c0, mouse.x), r.x, r.x + r.w), b = std::clamp(std::max(c0, mouse.x), r.x, r.x + r.w);
+    in.annotate_x = Range{T.px_to_x(a), T.px_to_x(b)};
   }
   if (g.hovered && ImGui::IsMouseReleased(0) && io.MouseDragMaxDistanceSqr[0] < 9 && st->GetInt(grab_key, -1) < 0) {
     if (io.KeyShift)
@@ -435,7 +465,9 @@ PlotInput EndPlot() {
     }
   }
   dl->PopClipRect();
-  if (hovered_event) ImGui::SetTooltip("%.3f s  %s\n%s", hovered_event->t_s, hovered_event->kind.c_str(),
+  if (hovered_band && !hovered_event)
+    ImGui::SetTooltip("%.3f..%.3f s\n%s", hovered_band->t0_s, hovered_band->t1_s, hovered_band->label.c_str());
+  else if (hovered_event) ImGui::SetTooltip("%.3f s  %s\n%s", hovered_event->t_s, hovered_event->kind.c_str(),
                                        hovered_event->detail.c_str());
   else if (g.hovered && !s.lanes)
     ImGui::SetTooltip("t %.3f s\ny %.4g", in.hover_t, in.hover_y);

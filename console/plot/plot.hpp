@@ -41,6 +41,15 @@ struct EventMark {
   Color color = 0;
 };
 
+// An annotation over a time plot: a translucent band for an interval, a line for a point
+// (t1_s == t0_s); hovering shows `label`.
+struct BandMark {
+  double t0_s = 0, t1_s = 0;
+  std::string label;
+  Color color = 0;  // the band is drawn at kBandAlpha, the point line and the edges opaque
+};
+inline constexpr unsigned kBandAlpha = 70;
+
 // What the user did to the plot this frame, in data units.
 struct PlotInput {
   Transform transform;  // the mapping EndPlot drew with (tests and the frame report use it)
@@ -53,6 +62,7 @@ struct PlotInput {
   std::optional<double> set_cursor2_t;  // shift-click
   std::optional<Range> box_x, box_y;    // right drag: zoom to this box
   bool fit = false;                     // double click: whole trial, y auto
+  std::optional<Range> annotate_x;      // Ctrl + left drag released: annotate this interval
   std::optional<std::string> dragged_line;  // a draggable DragLineY moved ...
   double dragged_y = 0;                     // ... to this value
 };
@@ -73,6 +83,8 @@ void PlotShaded(const char* label, std::span<const Interval> intervals, Color co
 void PlotDigital(const char* label, std::span<const Run> runs, int lane, int lane_count,
                  const std::vector<std::string>& names, const std::vector<Color>& colors);
 void PlotEvents(std::span<const EventMark> events);
+// Annotation bands and points, under the lines (hover: their label).
+void PlotBands(std::span<const BandMark> bands);
 // A line of text in the legend box (for panels whose readout is not one line item).
 void PlotNote(const std::string& text, Color color);
 PlotInput EndPlot();

@@ -149,6 +149,10 @@ std::vector<Agreement> agreement_pairs(const Study& s, const std::string& kind,
                                        const std::optional<std::string>& campaign,
                                        const AgreementQuestion& q);
 
+// The agreement entries of `s2d report --json` (key `agreement`) for the store's campaigns (or one):
+// per campaign, and across them when there are several, per trial kind and question.
+std::vector<Agreement> store_agreement(const db::TrialStore& store, const std::optional<std::string>& campaign);
+
 // Reads the streams of the corridor, line and end-to-end trials from `store`.
 Report build_report(const db::TrialStore& store, Study study);
 

@@ -128,4 +128,9 @@ std::vector<Agreement> agreement_report(const db::TrialStore& store, const Study
 }
 
 }  // namespace detail
+
+std::vector<Agreement> store_agreement(const db::TrialStore& store, const std::optional<std::string>& campaign) {
+  return detail::agreement_report(store, load_study(store, campaign));
+}
+
 }  // namespace s2d::campaign

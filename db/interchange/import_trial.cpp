@@ -6,6 +6,7 @@
 
 #include "db/interchange/import.hpp"
 #include "db/interchange/trial_csv.hpp"
+#include "db/store/annotation_rows.hpp"
 #include "db/store/sample_chunks.hpp"
 #include "db/store/sample_rows.hpp"
 #include "db/store/store_error.hpp"
@@ -93,13 +94,11 @@ std::int64_t import_trial_csv(TrialStore& store, const ImportRequest& req) {
     label_ins.bind(1, id).bind(2, l.source).bind(3, l.coder).bind(4, l.revision).bind(5, l.outcome);
     label_ins.bind(6, l.labelled_utc_ns).bind(7, l.note).run();
   }
-  sql::Statement ann_ins(
-      c,
-      "INSERT INTO annotations (trial_id, t_begin_s, t_end_s, kind, text, author, created_utc_ns) "
-      "VALUES (?, ?, ?, ?, ?, ?, ?)");
-  for (const auto& a : annotations) {
-    ann_ins.bind(1, id).bind(2, a.t_begin_s).bind(3, a.t_end_s).bind(4, a.kind).bind(5, a.text);
-    ann_ins.bind(6, a.author).bind(7, a.created_utc_ns).run();
+  for (auto a : annotations) {  // each becomes revision 1 of a new annotation of this trial
+    a.trial_id = id;
+    a.revision = 1;
+    a.removed = false;
+    annotation_rows::insert(c, a);
   }
   rows::write_counts(c, id, n, {}, {});
   // The trace's own span gives the end; an empty trace ends where it started.

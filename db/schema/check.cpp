@@ -73,6 +73,11 @@ void check_rules(const sql::Connection& c, CheckReport& r) {
           "HAVING max(revision) <> count(*) OR min(revision) <> 1",
           r.problems);
   collect(c,
+          "SELECT printf('annotation %d: revisions 1..%d but %d rows over %d trials', annotation_key, "
+          "max(revision), count(*), count(DISTINCT trial_id)) FROM annotations GROUP BY annotation_key "
+          "HAVING max(revision) <> count(*) OR min(revision) <> 1 OR count(DISTINCT trial_id) <> 1",
+          r.problems);
+  collect(c,
           "SELECT printf('ROI frame %d of trial %d: bytes do not start like %s', id, trial_id, encoding) "
           "FROM roi_frames WHERE (encoding = 'jpeg' AND substr(data, 1, 3) <> x'FFD8FF') "
           "OR (encoding = 'png' AND substr(data, 1, 8) <> x'89504E470D0A1A0A')",

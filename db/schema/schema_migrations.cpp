@@ -287,6 +287,42 @@ ALTER TABLE trials ADD COLUMN chunked_telemetry INTEGER;
 ALTER TABLE trials ADD COLUMN chunked_truth INTEGER;
 )sql";
 
+// Annotation revisions: an annotation is edited or removed by adding a revision, like a label, and
+// nothing is updated or deleted. Every existing annotation becomes revision 1 of itself. SQLite cannot
+// add a NOT NULL column without a default or a UNIQUE constraint to a table, so the table is rebuilt.
+constexpr const char* kAnnotationRevisions = R"sql(
+ALTER TABLE annotations RENAME TO annotations_before_revisions;
+DROP INDEX annotations_by_trial_time;
+-- annotation_key: the id of the annotation's first revision, the same in every later one.
+-- removed = 1: this revision takes the annotation away (it stays in the history).
+CREATE TABLE annotations (
+  id INTEGER PRIMARY KEY,
+  annotation_key INTEGER NOT NULL CHECK (annotation_key >= 1),
+  revision INTEGER NOT NULL CHECK (revision >= 1),
+  trial_id INTEGER NOT NULL REFERENCES trials(id),
+  t_begin_s REAL NOT NULL,
+  t_end_s REAL NOT NULL,
+  kind TEXT NOT NULL CHECK (kind <> ''),
+  text TEXT NOT NULL,
+  author TEXT NOT NULL,
+  created_utc_ns INTEGER NOT NULL,
+  removed INTEGER NOT NULL DEFAULT 0 CHECK (removed IN (0, 1)),
+  CHECK (t_end_s >= t_begin_s),
+  CHECK (revision > 1 OR annotation_key = id),
+  UNIQUE (annotation_key, revision)
+);
+INSERT INTO annotations (id, annotation_key, revision, trial_id, t_begin_s, t_end_s, kind, text, author,
+                         created_utc_ns, removed)
+  SELECT id, id, 1, trial_id, t_begin_s, t_end_s, kind, text, author, created_utc_ns, 0
+  FROM annotations_before_revisions;
+DROP TABLE annotations_before_revisions;
+CREATE INDEX annotations_by_trial_time ON annotations (trial_id, t_begin_s);
+CREATE TRIGGER annotations_no_update BEFORE UPDATE ON annotations
+BEGIN SELECT RAISE(ABORT, 'annotations are append-only: add a new revision'); END;
+CREATE TRIGGER annotations_no_delete BEFORE DELETE ON annotations
+BEGIN SELECT RAISE(ABORT, 'annotations are append-only: remove one by adding a revision with removed = 1'); END;
+)sql";
+
 }  // namespace
 
 const char* migration_sql(int to_version) {
@@ -299,6 +335,8 @@ const char* migration_sql(int to_version) {
       return kV3;
     case 4:
       return kV4;
+    case kAnnotationRevisionsVersion:
+      return kAnnotationRevisions;
   }
   throw StoreError(fmt::format("no migration to schema version {}", to_version));
 }

@@ -84,16 +84,20 @@ struct Label {
   std::string note;
 };
 
-// A time interval of a trial with a kind ("wall_contact", "intervention") and free text.
+// A time interval of a trial with a kind ("wall_contact", "intervention") and free text; a point
+// annotation has t_end_s == t_begin_s. One revision of it: editing or removing adds a revision.
 struct Annotation {
-  std::int64_t id = 0;
+  std::int64_t id = 0;        // the annotation: the row id of its first revision, the same in every revision
   std::int64_t trial_id = 0;
   double t_begin_s = 0.0;
   double t_end_s = 0.0;
   std::string kind;
   std::string text;
-  std::string author;
-  std::int64_t created_utc_ns = 0;
+  std::string author;          // who wrote this revision
+  std::int64_t created_utc_ns = 0;  // when this revision was written
+  int revision = 1;            // 1, 2, ... per annotation
+  bool removed = false;        // this revision removes the annotation
+  std::int64_t revision_id = 0;  // the row of this revision
 };
 
 struct Campaign {

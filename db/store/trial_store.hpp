@@ -61,9 +61,21 @@ class TrialStore {
   std::vector<Label> labels(std::int64_t trial_id) const;          // every revision, oldest first
   std::vector<Label> current_labels(std::int64_t trial_id) const;  // latest revision per source and coder
 
+  // Annotations: intervals (or points, t_end_s == t_begin_s) with a kind and text, in revisions like
+  // labels. add_annotation writes revision 1; revise_annotation and remove_annotation add a revision
+  // of annotation `id` (Annotation::id); nothing is overwritten. ConfigError for an unknown or
+  // removed annotation, a bad interval or kind.
   Annotation add_annotation(std::int64_t trial_id, double t_begin_s, double t_end_s, const std::string& kind,
                             const std::string& text, const std::string& author);
-  std::vector<Annotation> annotations(std::int64_t trial_id) const;
+  Annotation revise_annotation(std::int64_t id, double t_begin_s, double t_end_s, const std::string& kind,
+                               const std::string& text, const std::string& author);
+  Annotation remove_annotation(std::int64_t id, const std::string& author);
+  // The latest revision of each annotation of the trial that is not removed, in time order.
+  std::vector<Annotation> current_annotations(std::int64_t trial_id) const;
+  // Every revision of every annotation of the trial, oldest first.
+  std::vector<Annotation> annotation_history(std::int64_t trial_id) const;
+  // What the trial is annotated with now (current_annotations): what exports write.
+  std::vector<Annotation> annotations(std::int64_t trial_id) const { return current_annotations(trial_id); }
 
   // Campaigns and the cell each trial belongs to.
   Campaign create_campaign(const std::string& name, const std::string& preset,

@@ -13,6 +13,8 @@
 
 #include "console/app/actions.hpp"
 #include "console/app/gl_render.hpp"
+#include "console/app/label_actions.hpp"
+#include "console/app/panels.hpp"
 #include "console/app/overlay_actions.hpp"
 #include "console/plot/plot.hpp"
 #include "console/app/script.hpp"
@@ -295,6 +297,64 @@ TEST(Overlay, EveryTraceCrossesTZeroAtItsArrivalValue) {
       for (int dy = -3; dy <= 3; ++dy) hit = hit || px(p, x0 + dx, y + dy) == want;
     EXPECT_TRUE(hit) << "trial " << t.trial_id << " (" << t.condition << ") at (" << x0 << ", " << y << ")";
   }
+}
+
+
+// An interval annotation is a translucent band on every time plot: its edges are opaque in the
+// kind's colour at the columns the plot's transform gives for t0 and t1, between them the pixels are
+// the kind's colour blended at kBandAlpha over the background, and outside it they are not.
+TEST_F(Screenshot, AnnotationBandIsWhereTheTransformSays) {
+  AppState s = open_app(db_, default_layout_dir());
+  s.labelling.operator_name = "olga";
+  select_trial(s, trial_.id);
+  wait_loaded(s);
+  const double t0 = s.view.min + 0.52 * s.view.span(), t1 = s.view.min + 0.64 * s.view.span();
+  annotate(s, t0, t1, "wall_contact", "left wall");
+  set_cursor(s, s.view.min + 0.2 * s.view.span());  // the cursor clear of the band
+  HeadlessRenderer r(1600, 900);
+  for (int i = 0; i < 3; ++i) r.frame(s);
+  const Pixels p = r.pixels();
+  const plot::Color c = annotation_color("wall_contact");
+  const Rgb edge{static_cast<int>(c & 0xFF), static_cast<int>(c >> 8 & 0xFF), static_cast<int>(c >> 16 & 0xFF)};
+  const double a = plot::kBandAlpha / 255.0;
+  Rgb blend;
+  for (int i = 0; i < 3; ++i)
+    blend[static_cast<std::size_t>(i)] =
+        static_cast<int>(std::lround(edge[static_cast<std::size_t>(i)] * a + kClearColor[i] * 255.0 * (1 - a)));
+  const auto near_blend = [&](int x, int y0, int y1) {
+    int hit = 0;
+    for (int y = y0; y < y1; ++y) {
+      const Rgb q = px(p, x, y);
+      bool ok = true;
+      for (int i = 0; i < 3; ++i) ok = ok && std::abs(q[static_cast<std::size_t>(i)] - blend[static_cast<std::size_t>(i)]) <= 3;
+      hit += ok;
+    }
+    return static_cast<double>(hit) / (y1 - y0);
+  };
+  int plots = 0;
+  for (const auto& [id, T] : s.report.plots) {
+    ++plots;
+    const int y0 = static_cast<int>(T.rect.y) + 1, y1 = static_cast<int>(T.rect.y + T.rect.h) - 1;
+    EXPECT_GT(column_fraction(p, T.x_col(t0), y0, y1, edge), 0.8) << id << " t0 column " << T.x_col(t0);
+    EXPECT_GT(column_fraction(p, T.x_col(t1), y0, y1, edge), 0.8) << id << " t1 column " << T.x_col(t1);
+    EXPECT_LT(column_fraction(p, T.x_col(t1) + 3, y0, y1, edge), 0.05) << id;
+    if (id.find("states") != std::string::npos) continue;  // lanes are opaque under the band
+    const int mid = (T.x_col(t0) + T.x_col(t1)) / 2;
+    EXPECT_GT(near_blend(mid, y0, y1), 0.5) << id << " blend " << blend[0] << "," << blend[1] << "," << blend[2];
+    EXPECT_LT(near_blend(T.x_col(t1) + 3, y0, y1), 0.05) << id;
+    EXPECT_LT(near_blend(T.x_col(t0) - 3, y0, y1), 0.05) << id;
+  }
+  EXPECT_GE(plots, 5);
+
+  // removed: a new revision, and the band is gone from the frame
+  remove_annotation(s, s.labelling.annotations.at(0).id);
+  r.frame(s);
+  const Pixels q = r.pixels();
+  const plot::Transform& T = s.report.plots.at("pitch");
+  int hit = 0;
+  for (int y = static_cast<int>(T.rect.y) + 1; y < static_cast<int>(T.rect.y + T.rect.h) - 1; ++y)
+    hit += px(q, T.x_col(t0), y) == edge;
+  EXPECT_LT(hit, 5);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@ s2d_add_test(test_db SOURCES
   test_queries.cpp
   test_crash.cpp
   test_chunks.cpp
+  test_annotation_revisions.cpp
   LIBS s2d_db nlohmann_json::nlohmann_json)
 target_compile_definitions(test_db PRIVATE S2D_CRASH_CHILD="$<TARGET_FILE:db_crash_child>")
 add_dependencies(test_db db_crash_child)
