@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <pwd.h>
+#include <unistd.h>
 
 #include "console/app/actions.hpp"
 #include "db/store/trial_store.hpp"
@@ -43,6 +45,8 @@ db::Annotation current(const AppState& s, std::int64_t id) {
 std::string login_user_name() {
   for (const char* v : {"USER", "LOGNAME"})
     if (const char* u = std::getenv(v); u && *u) return u;
+  // a service or container often sets neither: the account the process runs as
+  if (const passwd* pw = getpwuid(geteuid()); pw && pw->pw_name && *pw->pw_name) return pw->pw_name;
   return "";
 }
 

@@ -44,7 +44,7 @@ std::int64_t edit_annotation(AppState& s, std::int64_t id, std::optional<double>
                              const std::optional<std::string>& text);
 void remove_annotation(AppState& s, std::int64_t id);
 
-// The operator name from the environment (USER, else LOGNAME); "" if neither is set.
+// The login user's name: USER, else LOGNAME, else the account the process runs as; "" if none.
 std::string login_user_name();
 
 }  // namespace s2d::console

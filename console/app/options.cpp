@@ -5,10 +5,10 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
+#include "console/app/label_actions.hpp"
 #include "console/app/layout.hpp"
 
 namespace s2d::console {
@@ -74,10 +74,9 @@ std::optional<ConsoleOptions> parse_options(int argc, char** argv) {
     return o;
   }
   if (!app.count("--operator")) {
-    for (const char* v : {"USER", "LOGNAME"})
-      if (const char* u = std::getenv(v); u && *u && o.operator_name.empty()) o.operator_name = u;
+    o.operator_name = login_user_name();
     if (o.operator_name.empty())
-      throw std::invalid_argument("--operator: not given and neither USER nor LOGNAME is set (name the operator)");
+      throw std::invalid_argument("--operator: not given and the login user has no name (name the operator)");
   }
   if (o.operator_name.empty() || o.operator_name.find_first_not_of(" \t") == std::string::npos)
     throw std::invalid_argument("--operator: the operator's name must not be empty");

@@ -342,15 +342,16 @@ PlotInput EndPlot() {
   const BandMark* hovered_band = nullptr;
   for (const auto& b : g.bands) {
     const float x0 = static_cast<float>(T.x_col(b.t0_s)), x1 = static_cast<float>(T.x_col(b.t1_s));
-    const Color opaque = b.color | 0xFF000000u;
-    if (x1 > x0) {
-      dl->AddRectFilled(v2(x0, r.y), v2(x1 + 1, r.y + r.h), (b.color & 0x00FFFFFFu) | (kBandAlpha << 24));
-      dl->AddRectFilled(v2(x1, r.y), v2(x1 + 1, r.y + r.h), opaque);
-    }
-    dl->AddRectFilled(v2(x0, r.y), v2(x0 + 1, r.y + r.h), opaque);
+    if (x1 > x0) dl->AddRectFilled(v2(x0, r.y), v2(x1 + 1, r.y + r.h), (b.color & 0x00FFFFFFu) | (kBandAlpha << 24));
     if (g.hovered && mouse.x >= x0 - 2 && mouse.x <= x1 + 3) hovered_band = &b;
   }
   for (const auto& l : g.lines) draw_line(dl, T, l);
+  // the bands' edges over the lines, so an annotation's start and end stay visible on a dense plot
+  for (const auto& b : g.bands) {
+    const float x0 = static_cast<float>(T.x_col(b.t0_s)), x1 = static_cast<float>(T.x_col(b.t1_s));
+    dl->AddRectFilled(v2(x0, r.y), v2(x0 + 1, r.y + r.h), b.color | 0xFF000000u);
+    if (x1 > x0) dl->AddRectFilled(v2(x1, r.y), v2(x1 + 1, r.y + r.h), b.color | 0xFF000000u);
+  }
   for (const auto& h : g.hlines) {
     const float row = static_cast<float>(T.y_row(h.y));
     dl->AddRectFilled(v2(r.x, row), v2(r.x + r.w, row + 1), h.color);

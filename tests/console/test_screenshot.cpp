@@ -338,7 +338,8 @@ TEST_F(Screenshot, AnnotationBandIsWhereTheTransformSays) {
     EXPECT_GT(column_fraction(p, T.x_col(t0), y0, y1, edge), 0.8) << id << " t0 column " << T.x_col(t0);
     EXPECT_GT(column_fraction(p, T.x_col(t1), y0, y1, edge), 0.8) << id << " t1 column " << T.x_col(t1);
     EXPECT_LT(column_fraction(p, T.x_col(t1) + 3, y0, y1, edge), 0.05) << id;
-    if (id.find("states") != std::string::npos) continue;  // lanes are opaque under the band
+    // lanes are opaque under the band, and the foot-force plot's dwell shade blends with it
+    if (id.find("states") != std::string::npos || id == "foot_force") continue;
     const int mid = (T.x_col(t0) + T.x_col(t1)) / 2;
     EXPECT_GT(near_blend(mid, y0, y1), 0.5) << id << " blend " << blend[0] << "," << blend[1] << "," << blend[2];
     EXPECT_LT(near_blend(T.x_col(t1) + 3, y0, y1), 0.05) << id;
