@@ -262,15 +262,15 @@ void draw_browser(AppState& s, Actions& act, float width, float height) {
   };
   static const Col cols[] = {{"id", SortKey::id},
                              {"kind", SortKey::kind},
-                             {"cadence", SortKey::cadence},
-                             {"Hz", SortKey::rate},
-                             {"seed", SortKey::seed},
-                             {"status", SortKey::status},
                              {"!=", SortKey::disagreement},
                              {"trace", SortKey::trace_criterion},
                              {"truth", SortKey::ground_truth},
                              {"operator", SortKey::operator_label},
                              {"blind coders", SortKey::blind_coder},
+                             {"cadence", SortKey::cadence},
+                             {"Hz", SortKey::rate},
+                             {"seed", SortKey::seed},
+                             {"status", SortKey::status},
                              {"campaign", SortKey::campaign}};
   for (int i = 0; i < 12; ++i)
     ImGui::TableSetupColumn(cols[i].head,
@@ -294,11 +294,8 @@ void draw_browser(AppState& s, Actions& act, float width, float height) {
       act.push_back([tid = r.info.id](AppState& st) { select_trial(st, tid); });
     const std::string rate_s = r.rate_hz ? fmt::format("{:g}", *r.rate_hz) : "";
     const std::string seed_s = fmt::format("{}", r.info.seed);
-    const std::string cells[] = {r.info.kind, r.cadence, rate_s, seed_s, db::to_string(r.info.status)};
-    for (const auto& cell : cells) {
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(cell.c_str());
-    }
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(r.info.kind.c_str());
     // label sources side by side; a red mark where their current labels disagree
     ImGui::TableNextColumn();
     if (r.disagreement) {
@@ -320,6 +317,11 @@ void draw_browser(AppState& s, Actions& act, float width, float height) {
       ImGui::TextUnformatted(r.label("operator").c_str());
     ImGui::TableNextColumn();
     ImGui::TextUnformatted(r.blind_coders().c_str());
+    const std::string cells[] = {r.cadence, rate_s, seed_s, db::to_string(r.info.status)};
+    for (const auto& cell : cells) {
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(cell.c_str());
+    }
     ImGui::TableNextColumn();
     ImGui::TextUnformatted(r.info.campaign.empty() ? "" : (r.info.campaign + " " + r.info.cell_key).c_str());
   }

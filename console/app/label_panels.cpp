@@ -16,9 +16,9 @@ namespace s2d::console {
 using plot::rgb;
 
 plot::Color annotation_color(const std::string& kind) {
-  // distinct from the lines' palette and the cursors, readable at kBandAlpha on the dark background
-  static const plot::Color colors[] = {rgb(255, 90, 90),  rgb(255, 200, 0),  rgb(255, 120, 255), rgb(0, 200, 255),
-                                       rgb(255, 150, 60), rgb(160, 160, 255), rgb(120, 255, 160)};
+  // away from the cursors' yellow and cyan, readable at kBandAlpha on the dark background
+  static const plot::Color colors[] = {rgb(255, 90, 90),   rgb(255, 120, 255), rgb(255, 150, 60), rgb(160, 160, 255),
+                                       rgb(120, 255, 160), rgb(200, 160, 120), rgb(225, 225, 225)};
   const auto& k = annotation_kinds();
   const auto it = std::find(k.begin(), k.end(), kind);
   return it == k.end() ? rgb(200, 200, 200) : colors[static_cast<std::size_t>(it - k.begin()) % 7];
