@@ -9,6 +9,9 @@
 //   filter [campaign= kind= cadence= status= rate= seed= source= outcome=]   (no fields: clear)
 //   sort by=KEY [order=asc|desc]
 //   screenshot FILE.png        wait (until the opened trial has loaded)      quit
+//   filter ... disagreements=true|false
+// The labelling verbs (label-prompt, label, annotate, annotate-point, annotate-edit, annotate-remove,
+// agreement, open-disagreement) are described and run in label_script.hpp.
 // `start`, `estop` and `clear` belong to the live console and are refused until it joins a domain.
 #pragma once
 #include <functional>
