@@ -122,7 +122,7 @@ void set_annotation_text(AppState& s, const std::string& text) {
   s.labelling.annotation_form->text = text;
 }
 
-void submit_annotation(AppState& s) {
+std::int64_t submit_annotation(AppState& s) {
   if (!s.labelling.annotation_form) throw ConfigError("annotate: no annotation form is open");
   const AnnotationForm f = *s.labelling.annotation_form;
   if (f.kind.empty()) throw ConfigError("annotate: choose the annotation's kind");
@@ -136,6 +136,7 @@ void submit_annotation(AppState& s) {
                          a.t_end_s, a.revision);
   s.status_error = false;
   reload_annotations(s);
+  return a.id;
 }
 
 void cancel_annotation(AppState& s) { s.labelling.annotation_form.reset(); }
@@ -145,13 +146,11 @@ std::int64_t annotate(AppState& s, double t_begin_s, double t_end_s, const std::
   s.labelling.annotation_form->kind = kind;
   s.labelling.annotation_form->text = text;
   try {
-    submit_annotation(s);
+    return submit_annotation(s);
   } catch (...) {
     s.labelling.annotation_form.reset();  // a refused script line leaves no form open
     throw;
   }
-  return s.labelling.annotations.empty() ? 0 : std::max_element(s.labelling.annotations.begin(), s.labelling.annotations.end(),
-                                                                [](const auto& a, const auto& b) { return a.revision_id < b.revision_id; })->id;
 }
 
 std::int64_t edit_annotation(AppState& s, std::int64_t id, std::optional<double> t_begin_s,

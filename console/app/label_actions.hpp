@@ -32,8 +32,9 @@ void begin_point_annotation(AppState& s);
 void begin_edit_annotation(AppState& s, std::int64_t id);
 void set_annotation_kind(AppState& s, const std::string& kind);
 void set_annotation_text(AppState& s, const std::string& text);
-// Writes the form to the store (a new annotation, or a new revision of the one edited) and closes it.
-void submit_annotation(AppState& s);
+// Writes the form to the store (a new annotation, or a new revision of the one edited), closes it and
+// returns the annotation's id.
+std::int64_t submit_annotation(AppState& s);
 void cancel_annotation(AppState& s);
 
 // The same without the form (script lines). Each returns the annotation's id.
