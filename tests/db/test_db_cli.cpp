@@ -1,4 +1,5 @@
 // `s2d db ...` as a user runs it: exit codes, one-line errors naming the value, and the files it writes.
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -57,7 +58,7 @@ class DbCli : public ::testing::Test {
 TEST_F(DbCli, CheckPassesThenFailsOnACorruptedCopy) {
   auto ok = s2d(dir_, "db check --db " + db_);
   EXPECT_EQ(ok.exit_code, 0) << ok.out << ok.err;
-  EXPECT_THAT(ok.out, HasSubstr(": ok (schema version 4)"));
+  EXPECT_THAT(ok.out, HasSubstr(fmt::format(": ok (schema version {})", kSchemaVersion)));
   std::string bytes = test::read_text(db_);
   for (std::size_t i = 4096 + 100; i < bytes.size(); i += 4096) bytes.replace(i, 64, 64, '\x77');
   test::write_text(dir_.file("bad.db"), bytes);
