@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "console/app/label_state.hpp"
 #include "console/app/layout.hpp"
 #include "console/app/study_state.hpp"
 #include "console/model/overlay.hpp"
@@ -59,6 +60,7 @@ struct AppState {
 
   std::optional<Overlay> overlay;  // the browser's trials aligned on an event (overlay_actions.hpp)
   std::optional<StudyView> study;  // the paper's figures from the store (study_actions.hpp)
+  LabelState labelling;            // outcome prompt, annotations, agreement (label_actions.hpp)
 
   std::string status;  // the last action's message (errors in red)
   bool status_error = false;

@@ -8,7 +8,9 @@
 
 namespace s2d::console {
 
-enum class PanelKind { states, pitch, foot_force, ranges, velocity, loop_period, roi, map, events, plot, overlay, study };
+enum class PanelKind {
+  states, pitch, foot_force, ranges, velocity, loop_period, roi, map, events, plot, overlay, study, agreement
+};
 const std::vector<std::string>& panel_kind_names();  // in enum order
 
 struct PanelSpec {

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "console/app/label_actions.hpp"
 #include "console/app/layout.hpp"
 
 namespace s2d::console {
@@ -43,6 +44,7 @@ std::optional<ConsoleOptions> parse_options(int argc, char** argv) {
   app.add_flag("--blind", o.blind, "Blind coding: the video only, no condition or trace (needs --coder)");
   app.add_option("--coder", o.coder, "Blind coding: your name (labels are saved under it; seeds your order)");
   app.add_option("--campaign", o.campaign, "Blind coding: only this campaign's trials");
+  app.add_option("--operator", o.operator_name, "Operator name for labels and annotations (default: $USER)");
   app.add_flag("--bench", o.bench, "Benchmark: synthetic trial, open time, panning frame rate, memory");
   app.add_option("--bench-minutes", o.bench_minutes, "Benchmark trial length, minutes (default 10)");
   app.add_option("--bench-rate", o.bench_rate_hz, "Benchmark telemetry rate, Hz (default 500)");
@@ -83,6 +85,13 @@ std::optional<ConsoleOptions> parse_options(int argc, char** argv) {
       if (app.count(opt)) throw std::invalid_argument(fmt::format("{}: not available with --blind", opt));
     if (app.count("--campaign") && o.campaign.empty()) throw std::invalid_argument("--campaign: empty name");
   }
+  if (!app.count("--operator")) {
+    o.operator_name = login_user_name();
+    if (o.operator_name.empty())
+      throw std::invalid_argument("--operator: not given and the login user has no name (name the operator)");
+  }
+  if (o.operator_name.empty() || o.operator_name.find_first_not_of(" \t") == std::string::npos)
+    throw std::invalid_argument("--operator: the operator's name must not be empty");
   if (o.db.empty()) throw std::invalid_argument("--db: required (the trial store to open; created if missing)");
   if (!o.screenshot.empty() && !o.headless)
     throw std::invalid_argument("--screenshot: needs --headless (in a window, use an actions file's 'screenshot')");

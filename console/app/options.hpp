@@ -19,6 +19,7 @@ struct ConsoleOptions {
   bool blind = false;               // --blind: blind coding (needs --coder)
   std::string coder;                // --coder NAME: the blind coder, seeds the order
   std::string campaign;             // --campaign C: blind-code only this campaign's trials
+  std::string operator_name;        // --operator NAME: coder of operator labels (default: the login user)
   bool bench = false;               // --bench
   double bench_minutes = 10.0;      // --bench-minutes
   double bench_rate_hz = 500.0;     // --bench-rate

@@ -1,4 +1,5 @@
 // `s2d db ...` as a user runs it: exit codes, one-line errors naming the value, and the files it writes.
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
