@@ -78,6 +78,7 @@ void check_rules(const sql::Connection& c, CheckReport& r) {
           "max(revision), count(*), count(DISTINCT trial_id)) FROM annotations GROUP BY annotation_key "
           "HAVING max(revision) <> count(*) OR min(revision) <> 1 OR count(DISTINCT trial_id) <> 1",
           r.problems);
+  collect(c,
           "SELECT printf('trial %d: videos have revisions 1..%d but %d rows', trial_id, max(revision), "
           "count(*)) FROM videos GROUP BY trial_id HAVING max(revision) <> count(*) OR min(revision) <> 1",
           r.problems);
