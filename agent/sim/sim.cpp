@@ -86,6 +86,9 @@ TruthSample truth(const SimModel& m, const SimState& s) {
   const int top = m.course.platform ? static_cast<int>(m.course.platform->levels.size()) - 1 : -2;
   for (int i = 0; i < 4; ++i) {
     t.foot_level[i] = static_cast<std::int8_t>(s.feet[i].level);
+    t.foot_x_m[i] = static_cast<float>(s.feet[i].position_m.x);
+    t.foot_y_m[i] = static_cast<float>(s.feet[i].position_m.y);
+    t.foot_z_m[i] = static_cast<float>(s.feet[i].height_m);
     if (s.feet[i].level != top) all_top = false;
   }
   t.on_top = all_top ? 1 : 0;

@@ -158,7 +158,9 @@ TelemetryTable read_telemetry(const csv::Table& t, const std::string& origin) {
 }
 
 std::vector<TruthSample> read_truth(const csv::Table& t, const std::string& origin) {
-  return read_samples(t, origin, truth_columns(), std::vector<bool>(truth_columns().size(), true), nullptr);
+  std::vector<bool> required;
+  for (const auto& c : truth_columns()) required.push_back(!truth_column_optional(c.name));
+  return read_samples(t, origin, truth_columns(), required, nullptr);
 }
 
 std::vector<TrialEvent> read_events(const csv::Table& t, const std::string& origin) {

@@ -53,6 +53,13 @@ void migrate(const sql::Connection& c, int target) {
       while (ended.step()) ids.push_back(ended.integer(0));
       for (auto id : ids) chunks::write_trial_chunks(c, id);
     }
+    if (v == kFootPositionsVersion) {
+      // The truth table has new columns: chunked trials get their truth chunks again, with them.
+      sql::Statement chunked(c, "SELECT id FROM trials WHERE chunked_truth IS NOT NULL ORDER BY id");
+      std::vector<std::int64_t> ids;
+      while (chunked.step()) ids.push_back(chunked.integer(0));
+      for (auto id : ids) chunks::write_trial_chunks(c, id);
+    }
     c.exec(fmt::format("PRAGMA user_version = {}", v), "set schema version");
     tx.commit();
   }

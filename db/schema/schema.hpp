@@ -2,14 +2,17 @@
 // migrations 1..k to an empty file, so a fresh store and a migrated one are built by the same steps.
 // History: v1 trials, telemetry, events, labels; v2 ground truth, ROI frames, annotations, per-stream
 // counters and the writer's identity; v3 campaigns, cell membership, pre-registered predictions; v4
-// typed column chunks of telemetry and truth, backfilled from the rows of every ended trial.
+// typed column chunks of telemetry and truth, backfilled from the rows of every ended trial; v5 the
+// ground truth's foot positions (truth chunks rewritten with the new, NULL, columns).
 #pragma once
 #include <cstdint>
 #include <string>
 
 namespace s2d::db {
 
-inline constexpr int kSchemaVersion = 4;
+inline constexpr int kSchemaVersion = 5;
+// The migration that adds the ground truth's foot positions (its number is kept in one place).
+inline constexpr int kFootPositionsVersion = 5;
 // PRAGMA application_id of every s2d store: "S2DT".
 inline constexpr std::int32_t kApplicationId = 0x53324454;
 // Page size of a new store. A telemetry row is ~250 bytes in a WITHOUT ROWID b-tree: with 16 KiB pages

@@ -287,6 +287,24 @@ ALTER TABLE trials ADD COLUMN chunked_telemetry INTEGER;
 ALTER TABLE trials ADD COLUMN chunked_truth INTEGER;
 )sql";
 
+// Where each foot stands in the ground truth (world x, y and terrain height z, m), for the side and
+// top views rendered from it. Rows recorded before hold NULL: not recorded. The migration step rewrites
+// the truth chunks of every chunked trial, so the chunks keep one array per truth column.
+constexpr const char* kFootPositions = R"sql(
+ALTER TABLE truth ADD COLUMN foot_x_fr_m REAL;
+ALTER TABLE truth ADD COLUMN foot_x_fl_m REAL;
+ALTER TABLE truth ADD COLUMN foot_x_rr_m REAL;
+ALTER TABLE truth ADD COLUMN foot_x_rl_m REAL;
+ALTER TABLE truth ADD COLUMN foot_y_fr_m REAL;
+ALTER TABLE truth ADD COLUMN foot_y_fl_m REAL;
+ALTER TABLE truth ADD COLUMN foot_y_rr_m REAL;
+ALTER TABLE truth ADD COLUMN foot_y_rl_m REAL;
+ALTER TABLE truth ADD COLUMN foot_z_fr_m REAL;
+ALTER TABLE truth ADD COLUMN foot_z_fl_m REAL;
+ALTER TABLE truth ADD COLUMN foot_z_rr_m REAL;
+ALTER TABLE truth ADD COLUMN foot_z_rl_m REAL;
+)sql";
+
 }  // namespace
 
 const char* migration_sql(int to_version) {
@@ -299,6 +317,8 @@ const char* migration_sql(int to_version) {
       return kV3;
     case 4:
       return kV4;
+    case kFootPositionsVersion:
+      return kFootPositions;
   }
   throw StoreError(fmt::format("no migration to schema version {}", to_version));
 }

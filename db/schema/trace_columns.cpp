@@ -79,6 +79,18 @@ const TraceColumn<G> kTruth[] = {
     S2D_REAL(G, penetration_m),
     S2D_INT(G, fall, 0, 1),
     S2D_REAL(G, far_edge_m),
+    S2D_ARRAY(G, "foot_x_fr_m", foot_x_m, kFR, real, 0, 0),
+    S2D_ARRAY(G, "foot_x_fl_m", foot_x_m, kFL, real, 0, 0),
+    S2D_ARRAY(G, "foot_x_rr_m", foot_x_m, kRR, real, 0, 0),
+    S2D_ARRAY(G, "foot_x_rl_m", foot_x_m, kRL, real, 0, 0),
+    S2D_ARRAY(G, "foot_y_fr_m", foot_y_m, kFR, real, 0, 0),
+    S2D_ARRAY(G, "foot_y_fl_m", foot_y_m, kFL, real, 0, 0),
+    S2D_ARRAY(G, "foot_y_rr_m", foot_y_m, kRR, real, 0, 0),
+    S2D_ARRAY(G, "foot_y_rl_m", foot_y_m, kRL, real, 0, 0),
+    S2D_ARRAY(G, "foot_z_fr_m", foot_z_m, kFR, real, 0, 0),
+    S2D_ARRAY(G, "foot_z_fl_m", foot_z_m, kFL, real, 0, 0),
+    S2D_ARRAY(G, "foot_z_rr_m", foot_z_m, kRR, real, 0, 0),
+    S2D_ARRAY(G, "foot_z_rl_m", foot_z_m, kRL, real, 0, 0),
 };
 
 #undef S2D_TIME
@@ -93,6 +105,10 @@ std::span<const TraceColumn<TelemetrySample>> telemetry_columns() {
 }
 std::span<const TraceColumn<TruthSample>> truth_columns() {
   return kTruth;
+}
+
+bool truth_column_optional(std::string_view name) {
+  return name.starts_with("foot_x_") || name.starts_with("foot_y_") || name.starts_with("foot_z_");
 }
 
 bool telemetry_column_required(std::string_view name) {

@@ -42,4 +42,8 @@ int column_index(std::span<const TraceColumn<Sample>> columns, std::string_view 
 // what the paper's overshoot criterion reads (Section 5.4). The rest may be absent.
 bool telemetry_column_required(std::string_view name);
 
+// Truth columns a truth CSV may lack: the foot positions, which exports from stores that did not
+// record them do not carry. Missing ones read as NaN (not recorded), never 0.
+bool truth_column_optional(std::string_view name);
+
 }  // namespace s2d::db

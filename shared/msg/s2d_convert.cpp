@@ -127,6 +127,11 @@ s2d_msg_SimTruth to_msg(const TruthWire& w) {
   m.penetration_m = s.penetration_m;
   m.fall = s.fall;
   m.far_edge_m = s.far_edge_m;
+  for (int i = 0; i < 4; ++i) {
+    m.foot_x_m[i] = s.foot_x_m[i];
+    m.foot_y_m[i] = s.foot_y_m[i];
+    m.foot_z_m[i] = s.foot_z_m[i];
+  }
   return m;
 }
 
@@ -149,6 +154,11 @@ TruthWire from_msg(const s2d_msg_SimTruth& m) {
   s.penetration_m = m.penetration_m;
   s.fall = m.fall;
   s.far_edge_m = m.far_edge_m;
+  for (int i = 0; i < 4; ++i) {
+    s.foot_x_m[i] = m.foot_x_m[i];
+    s.foot_y_m[i] = m.foot_y_m[i];
+    s.foot_z_m[i] = m.foot_z_m[i];
+  }
   return w;
 }
 

@@ -75,6 +75,12 @@ struct TruthSample {
   float penetration_m = 0;          // deepest footprint penetration this instant, m
   std::uint8_t fall = 0;            // the robot has tipped or fallen
   float far_edge_m = 0;             // distance from the front foot row to the top level's far edge, m (+ inside)
+  // Where each foot stands (foot order above), world frame, from the sim's gait: the point of its last
+  // touchdown (a foot in swing: the point it lifted from, until it lands), so a render can show a foot
+  // past an edge. NaN: not recorded (a trial recorded before the store kept them).
+  std::array<float, 4> foot_x_m{};  // foot position x, m, world frame [sim gait]
+  std::array<float, 4> foot_y_m{};  // foot position y, m, world frame [sim gait]
+  std::array<float, 4> foot_z_m{};  // terrain height under the foot, m above the floor, world frame [sim gait]
 };
 
 // A discrete thing that happened, with its reason. Producers: coordinator, sub-controllers, trial

@@ -90,6 +90,11 @@ inline TruthSample make_truth(int i) {
   g.penetration_m = 1e-4f * static_cast<float>(i % 9);
   g.fall = 0;
   g.far_edge_m = 0.07f - x * 1e-5f;
+  for (int f = 0; f < 4; ++f) {
+    g.foot_x_m[f] = g.x_m + (f < 2 ? 0.19f : -0.19f);
+    g.foot_y_m[f] = g.y_m + (f % 2 == 0 ? -0.09f : 0.09f);
+    g.foot_z_m[f] = 0.15f * static_cast<float>((i + f) % 4);
+  }
   return g;
 }
 

@@ -105,7 +105,7 @@ TEST(Chunks, MigrationFromVersion3BackfillsEndedTrials) {
   EXPECT_THROW(TrialStore::open(f, TrialStore::Access::read_only), ConfigError);  // names the upgrade
   const auto rows = rows_of(f, 1);
   auto store = TrialStore::open(f, TrialStore::Access::read_write);
-  EXPECT_EQ(store.schema_version(), 4);
+  EXPECT_EQ(store.schema_version(), kSchemaVersion);
   EXPECT_EQ(sql::query_int(store.impl().conn, "SELECT chunked_telemetry FROM trials WHERE id = 1"), 5000);
   EXPECT_EQ(sql::query_int(store.impl().conn, "SELECT chunked_truth FROM trials WHERE id = 1"), 0);
   bool called = false;

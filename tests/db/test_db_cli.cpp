@@ -57,7 +57,7 @@ class DbCli : public ::testing::Test {
 TEST_F(DbCli, CheckPassesThenFailsOnACorruptedCopy) {
   auto ok = s2d(dir_, "db check --db " + db_);
   EXPECT_EQ(ok.exit_code, 0) << ok.out << ok.err;
-  EXPECT_THAT(ok.out, HasSubstr(": ok (schema version 4)"));
+  EXPECT_THAT(ok.out, HasSubstr(fmt::format(": ok (schema version {})", kSchemaVersion)));
   std::string bytes = test::read_text(db_);
   for (std::size_t i = 4096 + 100; i < bytes.size(); i += 4096) bytes.replace(i, 64, 64, '\x77');
   test::write_text(dir_.file("bad.db"), bytes);

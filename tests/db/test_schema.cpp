@@ -77,7 +77,9 @@ TEST(Schema, StreamTablesHaveOneColumnPerSampleField) {
   const std::vector<std::string> truth_fields{
       "trial_id",      "t_s",      "x_m",     "y_m",           "z_m",           "yaw_deg",
       "pitch_deg",     "roll_deg", "vx_mps",  "foot_level_fr", "foot_level_fl", "foot_level_rr",
-      "foot_level_rl", "on_top",   "contact", "penetration_m", "fall",          "far_edge_m"};
+      "foot_level_rl", "on_top",   "contact", "penetration_m", "fall",          "far_edge_m",
+      "foot_x_fr_m",   "foot_x_fl_m", "foot_x_rr_m", "foot_x_rl_m", "foot_y_fr_m", "foot_y_fl_m",
+      "foot_y_rr_m",   "foot_y_rl_m", "foot_z_fr_m", "foot_z_fl_m", "foot_z_rr_m", "foot_z_rl_m"};
   EXPECT_EQ(table_columns(dir.file("s.db"), "truth"), truth_fields);
   // The descriptors the recorder, export and import use name the same columns.
   std::vector<std::string> names{"trial_id"};

@@ -86,7 +86,8 @@ TEST(MsgConvert, TelemetryRoundTripsEveryField) {
 TEST(MsgConvert, TruthRoundTripsEveryField) {
   TruthWire w;
   w.stamp_ns = 5;
-  w.sample = {3.5, 1.0f, 2.0f, 0.3f, 45.0f, -20.0f, 1.0f, 0.25f, {-1, 0, 1, 2}, 1, 1, 0.004f, 0, 0.12f};
+  w.sample = {3.5,  1.0f, 2.0f, 0.3f, 45.0f, -20.0f, 1.0f, 0.25f, {-1, 0, 1, 2}, 1, 1, 0.004f, 0, 0.12f,
+              {1.19f, 1.18f, 0.81f, 0.8f}, {1.9f, 2.1f, 1.91f, 2.09f}, {0.0f, 0.15f, 0.3f, 0.45f}};
   const TruthWire b = from_msg(to_msg(w));
   EXPECT_EQ(b.stamp_ns, 5);
   EXPECT_EQ(b.sample.t_s, 3.5);
@@ -103,6 +104,9 @@ TEST(MsgConvert, TruthRoundTripsEveryField) {
   EXPECT_EQ(b.sample.penetration_m, 0.004f);
   EXPECT_EQ(b.sample.fall, 0);
   EXPECT_EQ(b.sample.far_edge_m, 0.12f);
+  EXPECT_EQ(b.sample.foot_x_m, w.sample.foot_x_m);
+  EXPECT_EQ(b.sample.foot_y_m, w.sample.foot_y_m);
+  EXPECT_EQ(b.sample.foot_z_m, w.sample.foot_z_m);
 }
 
 TEST(MsgConvert, EventAndCommandRoundTripTheirStrings) {
