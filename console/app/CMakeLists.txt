@@ -8,7 +8,7 @@ pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 
 add_library(s2d_console_app STATIC
   actions.cpp export_actions.cpp overlay_actions.cpp layout.cpp script.cpp options.cpp
-  frame.cpp panels.cpp map_panel.cpp overlay_panel.cpp
+  frame.cpp panels.cpp map_panel.cpp overlay_panel.cpp video_actions.cpp video_panel.cpp
   gl_render.cpp headless_mode.cpp window_mode.cpp bench_mode.cpp)
 target_include_directories(s2d_console_app PUBLIC ${S2D_ROOT})
 target_link_libraries(s2d_console_app

@@ -14,6 +14,7 @@
 #include "console/model/overlay.hpp"
 #include "console/model/trial_index.hpp"
 #include "console/model/trial_source.hpp"
+#include "console/model/video_source.hpp"
 #include "console/plot/transform.hpp"
 
 namespace s2d::console {
@@ -30,6 +31,16 @@ struct FrameReport {
   std::map<std::string, plot::Rect> panels;      // panel id -> its whole rectangle
   std::map<std::string, plot::Rect> images;      // panel id -> where its image was drawn (the ROI)
   int frame = 0;
+};
+
+// The selected trial's video as the video panel plays it at cursor A (a simulated trial's: rendered
+// from its ground truth).
+struct TrialVideo {
+  std::int64_t trial_id = 0;
+  std::shared_ptr<VideoSource> source;  // null when it could not be opened: `error` says why
+  std::string error;
+  bool playing = false;                 // cursor A advances at real time while set
+  RoiImage frame;                       // the frame shown, as the texture service takes it
 };
 
 struct AppState {
@@ -57,6 +68,8 @@ struct AppState {
   std::map<std::string, PanelView> panels;
 
   std::optional<Overlay> overlay;  // the browser's trials aligned on an event (overlay_actions.hpp)
+
+  std::optional<TrialVideo> video;  // the video panel's trial video (video_actions.hpp)
 
   std::string status;  // the last action's message (errors in red)
   bool status_error = false;

@@ -111,10 +111,13 @@ HeadlessRenderer::HeadlessRenderer(int width, int height) : w_(width), h_(height
   if (!ImGui_ImplOpenGL3_Init("#version 330 core")) throw std::runtime_error("ImGui: OpenGL3 backend init failed");
   roi_ = std::make_unique<RoiTexture>();
   services_.texture = [this](const RoiImage& img) { return roi_->get(img); };
+  video_ = std::make_unique<RoiTexture>();
+  services_.video_texture = [this](const RoiImage& img) { return video_->get(img); };
 }
 
 HeadlessRenderer::~HeadlessRenderer() {
-  roi_.reset();  // the texture must go while its context is current
+  roi_.reset();  // the textures must go while their context is current
+  video_.reset();
   ImGui_ImplOpenGL3_Shutdown();
   ImGui::DestroyContext(egl_->imgui);
   glDeleteRenderbuffers(1, &egl_->color);

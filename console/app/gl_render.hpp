@@ -62,6 +62,7 @@ class HeadlessRenderer {
   std::size_t vertices_ = 0;
   std::unique_ptr<Egl> egl_;
   std::unique_ptr<RoiTexture> roi_;
+  std::unique_ptr<RoiTexture> video_;
   UiServices services_;
 };
 

@@ -16,7 +16,8 @@ namespace s2d::console {
 
 const std::vector<std::string>& panel_kind_names() {
   static const std::vector<std::string> n{"states", "pitch", "foot_force", "ranges", "velocity",
-                                          "loop_period", "roi", "map", "events", "plot", "overlay"};
+                                          "loop_period", "roi", "map", "events", "plot", "overlay",
+                                          "video"};
   return n;
 }
 

@@ -8,7 +8,7 @@
 
 namespace s2d::console {
 
-enum class PanelKind { states, pitch, foot_force, ranges, velocity, loop_period, roi, map, events, plot, overlay };
+enum class PanelKind { states, pitch, foot_force, ranges, velocity, loop_period, roi, map, events, plot, overlay, video };
 const std::vector<std::string>& panel_kind_names();  // in enum order
 
 struct PanelSpec {

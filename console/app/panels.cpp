@@ -276,6 +276,7 @@ void draw_events(PanelContext& c, const PanelSpec& p, float h) {
 
 void draw_map(PanelContext& c, const PanelSpec& p, float w, float h);  // map_panel.cpp
 void draw_overlay(PanelContext& c, const PanelSpec& p, float h);       // overlay_panel.cpp
+void draw_video(PanelContext& c, const PanelSpec& p, float w, float h);  // video_panel.cpp
 
 void draw_panel(PanelContext& c, const PanelSpec& p, float width, float height) {
   const ImVec2 pos = ImGui::GetCursorScreenPos();
@@ -299,6 +300,7 @@ void draw_panel(PanelContext& c, const PanelSpec& p, float width, float height) 
     case PanelKind::roi: draw_roi(c, p, width, height); break;
     case PanelKind::map: draw_map(c, p, width, height); break;
     case PanelKind::events: draw_events(c, p, height); break;
+    case PanelKind::video: draw_video(c, p, width, height); break;
     case PanelKind::overlay: break;  // drawn above
   }
 }

@@ -10,6 +10,7 @@ namespace s2d::console {
 // What the frame needs from the renderer: a texture for a decoded ROI image (an ImTextureID).
 struct UiServices {
   std::function<void*(const RoiImage&)> texture;
+  std::function<void*(const RoiImage&)> video_texture;  // its own texture: a layout shows both at once
 };
 
 // How often the window draws: 60 frames/s, but 20 while a trial loads, so that on a 2-core machine

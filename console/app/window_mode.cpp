@@ -36,8 +36,9 @@ int run_window(AppState& s, const ConsoleOptions& o, std::optional<ScriptRunner>
   ImGui_ImplGlfw_InitForOpenGL(win, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   {
-    RoiTexture roi;
-    UiServices services{[&](const RoiImage& img) { return roi.get(img); }};
+    RoiTexture roi, video;
+    UiServices services{[&](const RoiImage& img) { return roi.get(img); },
+                        [&](const RoiImage& img) { return video.get(img); }};
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
     auto next = t0;

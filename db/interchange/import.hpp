@@ -16,7 +16,7 @@ namespace s2d::db {
 
 struct ImportRequest {
   std::string telemetry_csv;    // required: one row per control-loop iteration
-  std::string truth_csv;        // optional ("" = none): simulator ground truth, every column
+  std::string truth_csv;        // optional ("" = none): simulator ground truth, every column but the foot positions
   std::string events_csv;       // optional: t_s, kind, detail
   std::string labels_csv;       // optional: source, coder, revision, outcome, labelled_utc, note
   std::string annotations_csv;  // optional: t_begin_s, t_end_s, kind, text, author, created_utc

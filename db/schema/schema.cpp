@@ -45,19 +45,14 @@ void migrate(const sql::Connection& c, int target) {
     int now = static_cast<int>(sql::query_int(c, "PRAGMA user_version"));
     if (now >= v) continue;
     c.exec(migration_sql(v), fmt::format("migrate schema to version {}", v));
-    if (v == 4) {
-      // Chunks of every trial that can get no more rows; a running one gets its chunks when it ends
-      // or when a reopen marks it interrupted.
+    if (v == kSchemaVersion && version < kFootPositionsVersion) {
+      // Chunks are built with today's column descriptors, so only once the tables have every column
+      // (the last step): v4 introduced them, v5 added truth columns. Every trial that can get no more
+      // rows gets its chunks (again); a running one gets them when it ends or when a reopen marks it
+      // interrupted. A migration to an older target (tests) leaves the chunks to this step.
       sql::Statement ended(c, "SELECT id FROM trials WHERE status <> 'running' ORDER BY id");
       std::vector<std::int64_t> ids;
       while (ended.step()) ids.push_back(ended.integer(0));
-      for (auto id : ids) chunks::write_trial_chunks(c, id);
-    }
-    if (v == kFootPositionsVersion) {
-      // The truth table has new columns: chunked trials get their truth chunks again, with them.
-      sql::Statement chunked(c, "SELECT id FROM trials WHERE chunked_truth IS NOT NULL ORDER BY id");
-      std::vector<std::int64_t> ids;
-      while (chunked.step()) ids.push_back(chunked.integer(0));
       for (auto id : ids) chunks::write_trial_chunks(c, id);
     }
     c.exec(fmt::format("PRAGMA user_version = {}", v), "set schema version");

@@ -267,7 +267,7 @@ BEGIN SELECT RAISE(ABORT, 'a trial''s start time is fixed once recorded'); END;
 
 // v4: typed column chunks, the read form of telemetry and truth (db/store/column_chunks.hpp). The rows
 // stay the record; trials.chunked_<stream> is how many rows the chunks hold, NULL while none are
-// written (a running trial). The migration step backfills the chunks of every ended trial.
+// written (a running trial). The migration backfills the chunks of every ended trial (schema.cpp).
 constexpr const char* kV4 = R"sql(
 CREATE TABLE sample_chunks (
   id INTEGER PRIMARY KEY,
@@ -288,8 +288,8 @@ ALTER TABLE trials ADD COLUMN chunked_truth INTEGER;
 )sql";
 
 // Where each foot stands in the ground truth (world x, y and terrain height z, m), for the side and
-// top views rendered from it. Rows recorded before hold NULL: not recorded. The migration step rewrites
-// the truth chunks of every chunked trial, so the chunks keep one array per truth column.
+// top views rendered from it. Rows recorded before hold NULL: not recorded. The migration rewrites the
+// chunks of every ended trial (schema.cpp), so the chunks keep one array per truth column.
 constexpr const char* kFootPositions = R"sql(
 ALTER TABLE truth ADD COLUMN foot_x_fr_m REAL;
 ALTER TABLE truth ADD COLUMN foot_x_fl_m REAL;

@@ -22,3 +22,15 @@ add_dependencies(test_console_headless s2d-console)
 
 add_executable(console_record_fixture record_fixture_main.cpp)
 target_link_libraries(console_record_fixture PRIVATE s2d_console_test_support)
+
+# The simulated trial's rendered side/top video, from a recorded lockstep stair trial's ground truth.
+s2d_add_test(test_console_video
+  SOURCES test_rendered_video.cpp
+  LIBS s2d_console_model s2d_console_test_support opencv_imgcodecs opencv_imgproc fmt::fmt
+  TIMEOUT 120)
+
+if(S2D_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_rendered_video bench_rendered_video.cpp)
+  target_link_libraries(bench_rendered_video PRIVATE s2d_console_model s2d_console_test_support benchmark::benchmark)
+endif()

@@ -119,6 +119,45 @@ TEST(Chunks, MigrationFromVersion3BackfillsEndedTrials) {
   EXPECT_TRUE(report.ok()) << (report.problems.empty() ? "" : report.problems[0]);
 }
 
+// A store from before the foot positions: its truth rows read back with them missing (NaN, never 0),
+// from the rows and from the chunks the migration rewrites, and the file passes check.
+TEST(Chunks, MigrationBeforeFootPositionsKeepsTruthAndMarksFeetNotRecorded) {
+  test::ScratchDir dir;
+  const std::string f = dir.file("old.db");
+  {
+    sql::Connection c(f, sql::OpenMode::create);
+    migrate(c, kFootPositionsVersion - 1);
+    c.exec("INSERT INTO trials (id, kind, origin, config_json, seed, software_version, course_name, "
+           "start_utc_ns, end_utc_ns, status, n_truth) VALUES "
+           "(1, 'stair', 'simulation', '{}', 0, 'v0', 'stair', 100, 200, 'finished', 3)",
+           "insert trial");
+    c.exec("INSERT INTO truth (trial_id, t_s, x_m, y_m, z_m, yaw_deg, pitch_deg, roll_deg, vx_mps, foot_level_fr, "
+           "foot_level_fl, foot_level_rr, foot_level_rl, on_top, contact, penetration_m, fall, far_edge_m) VALUES "
+           "(1, 0.0, 4.3, 1.8, 0.32, -90, 0, 0, 0, -1, -1, -1, -1, 0, 0, 0, 0, 1.1),"
+           "(1, 0.02, 4.3, 1.79, 0.32, -90, 0, 0, 0.1, -1, -1, -1, -1, 0, 0, 0, 0, 1.09),"
+           "(1, 0.04, 4.3, 1.78, 0.32, -90, 0, 0, 0.2, 0, -1, -1, -1, 0, 0, 0, 0, 1.08)",
+           "insert truth");
+  }
+  auto store = TrialStore::open(f, TrialStore::Access::read_write);
+  EXPECT_EQ(store.schema_version(), kSchemaVersion);
+  EXPECT_EQ(sql::query_int(store.impl().conn, "SELECT chunked_truth FROM trials WHERE id = 1"), 3);
+  const auto truth = store.truth(1);  // from the chunks
+  ASSERT_EQ(truth.size(), 3u);
+  EXPECT_EQ(truth[2].foot_level[kFR], 0);
+  EXPECT_FLOAT_EQ(truth[2].y_m, 1.78f);
+  std::vector<TruthSample> from_rows;
+  rows::visit_rows<TruthSample>(store.impl().conn, "truth", truth_columns(), 1, -rows::kAllTime, rows::kAllTime,
+                                [&](const TruthSample& g) { from_rows.push_back(g); });
+  for (const auto* set : {&truth, &from_rows})
+    for (const TruthSample& g : *set)
+      for (int i = 0; i < 4; ++i) {
+        EXPECT_TRUE(std::isnan(g.foot_x_m[i]) && std::isnan(g.foot_y_m[i]) && std::isnan(g.foot_z_m[i]))
+            << kFootNames[i] << " at " << g.t_s;
+      }
+  const auto report = check_store(f);
+  EXPECT_TRUE(report.ok()) << (report.problems.empty() ? "" : report.problems[0]);
+}
+
 TEST(Chunks, ARecordingLeftRunningIsChunkedWhenMarkedInterrupted) {
   test::ScratchDir dir;
   const std::string f = dir.file("t.db");
