@@ -11,6 +11,7 @@
 #include "console/app/actions.hpp"
 #include "console/app/export_actions.hpp"
 #include "console/app/overlay_actions.hpp"
+#include "console/app/video_actions.hpp"
 #include "shared/core/error.hpp"
 
 namespace s2d::console {
@@ -40,6 +41,7 @@ const std::map<std::string, VerbRule>& rules() {
       {"export-csv", {{}, {}, true}},
       {"backup", {{}, {}, true}},
       {"overlay", {{"channel", "align"}, {"by", "t0", "t1"}}},
+      {"video", {{}, {"frames"}, true}},
       {"wait", {{}, {}}},
       {"quit", {{}, {}}},
   };
@@ -68,6 +70,7 @@ void check_values(const ScriptStep& s) {
     if (k == "trial" || k == "seed") {
       if (integer(w, k, v) < 0) throw ConfigError(fmt::format("{}: {}: must be >= 0, found {}", w, k, v));
     }
+    if (k == "frames") integer(w, k, v);
     if (k == "visible" && v != "true" && v != "false")
       throw ConfigError(fmt::format("{}: visible: expected true or false, found '{}'", w, v));
     if (k == "order" && v != "asc" && v != "desc")
@@ -105,6 +108,10 @@ void check_values(const ScriptStep& s) {
     if (s.word == "auto" ? (s.args.count("min") || s.args.count("max")) : (!range || !s.word.empty()))
       throw ConfigError(fmt::format("{}: panel-y: give min=LO max=HI, or auto", w));
   }
+  if (s.verb == "video" && s.word != "play" && s.word != "pause" && s.word != "step")
+    throw ConfigError(fmt::format("{}: video: '{}' is not one of play | pause | step", w, s.word));
+  if (s.verb == "video" && s.args.count("frames") && s.word != "step")
+    throw ConfigError(fmt::format("{}: video: frames= goes with step only", w));
   if (s.verb == "export-csv" && !s.word.ends_with(".csv"))
     throw ConfigError(fmt::format("{}: export-csv: the file '{}' must end in .csv", w, s.word));
   if (s.verb == "backup" && s.word.empty())
@@ -216,6 +223,11 @@ void run_step(AppState& s, const ScriptStep& st, const ScriptRunner::Screenshot&
       const auto opt = [&](const char* k) { return st.args.count(k) ? std::optional<double>(num(k)) : std::nullopt; };
       show_overlay(s, st.args.at("channel"), st.args.at("align"), st.args.count("by") ? st.args.at("by") : "cadence",
                    opt("t0"), opt("t1"));
+    }
+    else if (st.verb == "video") {
+      open_video(s);
+      if (st.word == "step") step_video(s, st.args.count("frames") ? static_cast<int>(integer(st.where, "frames", st.args.at("frames"))) : 1);
+      else play_video(s, st.word == "play");
     }
     else if (st.verb == "wait") wait_loaded(s);
     else if (st.verb == "quit") quit(s);

@@ -210,7 +210,7 @@ void draw_top_robot(cv::Mat& m, const RenderScene& sc, const RenderLayout& l, co
 
 void draw_feet(cv::Mat& m, const ViewTransform& t, const DrawnFeet& feet, double radius_m, bool side,
                const SideAxis& axis) {
-  const int r = std::max(4, static_cast<int>(std::lround(radius_m * t.px_per_m)));
+  const int r = std::max(5, static_cast<int>(std::lround(radius_m * t.px_per_m)));
   for (int i : {kFL, kRL, kFR, kRR}) {
     const PixelPoint p = side ? t.to_px(axis.along_m(feet.xy_m[i]), feet.z_m[i]) : t.to_px(feet.xy_m[i].x, feet.xy_m[i].y);
     const cv::Scalar c = (i == kFR || i == kFL) ? rgb(kFrontFootRgb) : rgb(kRearFootRgb);

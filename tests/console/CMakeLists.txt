@@ -14,7 +14,7 @@ s2d_add_test(test_console_app
   TIMEOUT 120)
 
 s2d_add_test(test_console_headless
-  SOURCES test_screenshot.cpp
+  SOURCES test_screenshot.cpp test_video_panel.cpp
   LIBS s2d_console_app s2d_console_test_support opencv_imgcodecs fmt::fmt
   TIMEOUT 240)
 target_compile_definitions(test_console_headless PRIVATE S2D_CONSOLE="$<TARGET_FILE:s2d-console>")

@@ -253,7 +253,7 @@ TEST(RenderedVideo, TruthWithoutFootPositionsIsDrawnFromTheBodyPoseAndSaysSo) {
                                 {rm.body.foot_span_x_m / 2, -rm.body.foot_row_y_m});
   const PixelPoint c = l.top.to_px(fr.x, fr.y);
   EXPECT_NE(pixel(f, c), colour(kFrontFootRgb));
-  EXPECT_EQ(pixel(f, {c.x + 4, c.y}), colour(kFrontFootRgb));
+  EXPECT_EQ(pixel(f, {c.x + 5, c.y}), colour(kFrontFootRgb));
 }
 
 TEST(RenderedVideo, ATrialWithoutGroundTruthIsRefusedNamingIt) {
