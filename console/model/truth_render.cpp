@@ -98,11 +98,12 @@ void draw_side_background(cv::Mat& m, const RenderScene& sc, const RenderLayout&
                   cv::LINE_AA);
     }
     // The far edge of the top level: where an overshoot's front feet go over.
+    // Dashed up to well above a standing body, so the robot never hides all of it; labelled at the top.
     const PixelPoint e0 = t.to_px(l.far_edge_along_m, pf->top_height_m());
-    const PixelPoint e1 = t.to_px(l.far_edge_along_m, pf->top_height_m() + 0.32);
+    const PixelPoint e1 = t.to_px(l.far_edge_along_m, pf->top_height_m() + 0.65);
     for (double y = e1.y; y < e0.y; y += 8)
       cv::line(m, px({e0.x, y}), px({e0.x, std::min(y + 4, e0.y)}), kFarEdge, 2, cv::LINE_8);
-    cv::putText(m, "far edge", px({e1.x + 4, e1.y + 10}), cv::FONT_HERSHEY_SIMPLEX, 0.4, kFarEdge, 1, cv::LINE_AA);
+    cv::putText(m, "far edge", px({e1.x - 30, e1.y - 6}), cv::FONT_HERSHEY_SIMPLEX, 0.4, kFarEdge, 1, cv::LINE_AA);
   }
   cv::line(m, px(t.to_px(u_left, 0.0)), px(t.to_px(u_right + 1.0, 0.0)), kInk, 1, cv::LINE_8);
   cv::putText(m, "side", {kMargin_px, l.height_px - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.45, kInk, 1, cv::LINE_AA);
@@ -171,28 +172,46 @@ void draw_side_robot(cv::Mat& m, const RenderScene& sc, const RenderLayout& l, c
   const ViewTransform& t = l.side;
   const double pitch = g.pitch_deg * kPi / 180.0;  // + nose down
   const double yaw = g.yaw_deg * kPi / 180.0;
-  // How much of the body's forward axis lies along the side axis (1 walking the climb straight on).
+  // The body's forward and left axes along the side axis: an orthographic view from the side of the
+  // climb, so a robot turned across it shows its width.
   const double fwd = dot(unit_from_yaw(yaw), l.side_axis.direction);
+  const double left = dot(unit_from_yaw(yaw + kPi / 2), l.side_axis.direction);
   const double ub = l.side_axis.along_m({g.x_m, g.y_m});
-  const auto body_pt = [&](double bx, double bz) {
+  const auto body_pt = [&](double bx, double by, double bz) {
     const double f = bx * std::cos(pitch) + bz * std::sin(pitch);
     const double up = -bx * std::sin(pitch) + bz * std::cos(pitch);
-    return t.to_px(ub + fwd * f, g.z_m + up);
+    return t.to_px(ub + fwd * f + left * by, g.z_m + up);
   };
-  const double L = sc.robot.body_length_m / 2, H = sc.robot.body_height_m / 2, hx = sc.robot.foot_span_x_m / 2;
+  const RobotShape& r = sc.robot;
+  const double L = r.body_length_m / 2, W = r.body_width_m / 2, H = r.body_height_m / 2, hx = r.foot_span_x_m / 2;
   const auto foot_px = [&](int i) { return t.to_px(l.side_axis.along_m(feet.xy_m[i]), feet.z_m[i]); };
+  const auto hull = [&](double x0, double x1) {  // the box's outline between body x0 and x1
+    std::vector<cv::Point> pts, out;
+    for (double bx : {x0, x1})
+      for (double by : {-W, W})
+        for (double bz : {-H, H}) pts.push_back(px(body_pt(bx, by, bz)));
+    cv::convexHull(pts, out);
+    return out;
+  };
   const auto leg = [&](int i, const cv::Scalar& c) {
     const double bx = (i == kFR || i == kFL) ? hx : -hx;
-    cv::line(m, px(body_pt(bx, -H)), px(foot_px(i)), c, 3, cv::LINE_AA);
+    const double by = (i == kFL || i == kRL) ? r.foot_row_y_m : -r.foot_row_y_m;
+    cv::line(m, px(body_pt(bx, by, -H)), px(foot_px(i)), c, 3, cv::LINE_AA);
   };
-  leg(kFL, kLegFar);  // the left legs behind the body
-  leg(kRL, kLegFar);
-  const std::array<PixelPoint, 4> box{body_pt(L, H), body_pt(-L, H), body_pt(-L, -H), body_pt(L, -H)};
-  fill_quad(m, box, kBody, &kBodyEdge);
-  // The head: a darker cap at the front, so the heading reads at a glance.
-  fill_quad(m, {body_pt(L, H), body_pt(L - 0.08, H), body_pt(L - 0.08, -H), body_pt(L, -H)}, kBodyEdge, nullptr);
-  leg(kFR, kLeg);
-  leg(kRR, kLeg);
+  // The legs on the far side first. The viewer stands to the right of the side axis (it points right
+  // on screen, z up), so the body's left side is far when it points away from that side.
+  const Vec2 toward_viewer = rotate(l.side_axis.direction, -kPi / 2);
+  const bool left_far = dot(unit_from_yaw(yaw + kPi / 2), toward_viewer) <= 0;
+  leg(left_far ? kFL : kFR, kLegFar);
+  leg(left_far ? kRL : kRR, kLegFar);
+  const auto body = hull(-L, L);
+  cv::fillConvexPoly(m, body, kBody, cv::LINE_AA);
+  cv::polylines(m, body, true, kBodyEdge, 1, cv::LINE_AA);
+  // The head: a darker cap at the front, so the heading reads at a glance (not when the robot faces
+  // the viewer or away, where it would cover the whole body).
+  if (std::abs(fwd) > 0.3) cv::fillConvexPoly(m, hull(L - 0.08, L), kBodyEdge, cv::LINE_AA);
+  leg(left_far ? kFR : kFL, kLeg);
+  leg(left_far ? kRR : kRL, kLeg);
 }
 
 void draw_top_robot(cv::Mat& m, const RenderScene& sc, const RenderLayout& l, const TruthSample& g) {

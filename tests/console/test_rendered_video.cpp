@@ -4,6 +4,7 @@
 // whose truth has no foot positions is drawn from the body pose and says so.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -101,10 +102,14 @@ TEST(RenderedVideo, FeetAreDrawnWhereTheSideAndTopTransformsPutThem) {
   const auto store = db::TrialStore::open(t.db, db::TrialStore::Access::read_only);
   const auto truth = store.truth(t.trial.id);
   const RenderLayout l = render_layout(load_course(default_course_file(), "stair"));
-  // The last sample: the robot stands on the platform, front and rear rows apart in both views.
-  const TruthSample& g = truth.back();
+  // The first sample with all four feet on the top level: the robot faces down the climb axis there,
+  // so the front and rear rows are apart in both views.
+  const auto on_top = std::find_if(truth.begin(), truth.end(), [](const TruthSample& s) { return s.on_top == 1; });
+  ASSERT_NE(on_top, truth.end());
+  const TruthSample& g = *on_top;
   const VideoFrame f = video->frame_at(g.t_s);
-  keep_png(f, "recorded_last");
+  keep_png(f, "recorded_on_top");
+  keep_png(video->frame_at(truth.back().t_s), "recorded_last");
   ASSERT_EQ(f.width, l.width_px);
   ASSERT_EQ(f.height, l.height_px);
   for (int i = 0; i < 4; ++i) {
@@ -139,12 +144,12 @@ TEST(RenderedVideo, AFrontFootOverTheFarEdgeIsDrawnPastIt) {
     return g;
   };
   const TruthSample on_top = stance(0.0, top_z, top_z);
-  const TruthSample over = stance(0.12, l2_z, top_z);  // front row at along 0.30, past the edge at 0.25
+  const TruthSample over = stance(0.14, l2_z, top_z);  // front row at along 0.32, past the edge at 0.25
   std::vector<std::uint8_t> a, b;
   render_truth_frame(scene, l, bg, on_top, a);
   render_truth_frame(scene, l, bg, over, b);
   const PixelPoint front_on_top = l.side.to_px(0.18, top_z);
-  const PixelPoint front_over = l.side.to_px(0.30, l2_z);
+  const PixelPoint front_over = l.side.to_px(0.32, l2_z);
   const PixelPoint edge = l.side.to_px(l.far_edge_along_m, top_z);
   EXPECT_NEAR(l.far_edge_along_m, 0.25, 1e-12);
   EXPECT_GT(front_over.x, edge.x + 10);  // clearly past the marked edge, below the top
@@ -154,7 +159,7 @@ TEST(RenderedVideo, AFrontFootOverTheFarEdgeIsDrawnPastIt) {
   EXPECT_EQ(pixel(b, l, front_over), colour(kFrontFootRgb));
   EXPECT_NE(pixel(b, l, front_on_top), colour(kFrontFootRgb));
   // The rear pair has not moved off the top in either.
-  EXPECT_EQ(pixel(b, l, l.side.to_px(0.12 - 0.18, top_z)), colour(kRearFootRgb));
+  EXPECT_EQ(pixel(b, l, l.side.to_px(0.14 - 0.18, top_z)), colour(kRearFootRgb));
   VideoFrame fa{10, l.width_px, l.height_px, a}, fb{10, l.width_px, l.height_px, b};
   keep_png(fa, "front_on_top");
   keep_png(fb, "front_over_edge");

@@ -3,6 +3,7 @@
 // pixels the render's own transforms predict; play, pause and frame steps as actions on the state.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -42,7 +43,10 @@ TEST_F(VideoPanel, FeetAreOnScreenWhereTheRenderTransformPutsThem) {
   wait_loaded(s);
   set_layout(s, "video");
   const auto truth = db::TrialStore::open(db_, db::TrialStore::Access::read_only).truth(trial_.id);
-  const TruthSample& g = truth.back();  // standing on the platform
+  // All four feet on the top level, facing down the climb axis: the rows apart in both views.
+  const auto on_top = std::find_if(truth.begin(), truth.end(), [](const TruthSample& x) { return x.on_top == 1; });
+  ASSERT_NE(on_top, truth.end());
+  const TruthSample& g = *on_top;
   set_cursor(s, g.t_s);
   HeadlessRenderer r(1600, 900);
   for (int i = 0; i < 3; ++i) r.frame(s);  // the first frame opens the video

@@ -148,7 +148,7 @@ TEST(Chunks, MigrationBeforeFootPositionsKeepsTruthAndMarksFeetNotRecorded) {
   std::vector<TruthSample> from_rows;
   rows::visit_rows<TruthSample>(store.impl().conn, "truth", truth_columns(), 1, -rows::kAllTime, rows::kAllTime,
                                 [&](const TruthSample& g) { from_rows.push_back(g); });
-  for (const auto* set : {&truth, &from_rows})
+  for (const std::vector<TruthSample>* set : std::initializer_list<const std::vector<TruthSample>*>{&truth, &from_rows})
     for (const TruthSample& g : *set)
       for (int i = 0; i < 4; ++i) {
         EXPECT_TRUE(std::isnan(g.foot_x_m[i]) && std::isnan(g.foot_y_m[i]) && std::isnan(g.foot_z_m[i]))

@@ -76,6 +76,11 @@ s2d_msg_SimTruth truth_to_wire(const TruthSample& g, double sim_t_s) {
   m.penetration_m = g.penetration_m;
   m.fall = g.fall;
   m.far_edge_m = g.far_edge_m;
+  for (int f = 0; f < 4; ++f) {
+    m.foot_x_m[f] = g.foot_x_m[static_cast<std::size_t>(f)];
+    m.foot_y_m[f] = g.foot_y_m[static_cast<std::size_t>(f)];
+    m.foot_z_m[f] = g.foot_z_m[static_cast<std::size_t>(f)];
+  }
   return m;
 }
 
