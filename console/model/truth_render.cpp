@@ -301,6 +301,13 @@ void render_truth_frame(const RenderScene& scene, const RenderLayout& layout,
   draw_feet(m, layout.top, feet, scene.robot.foot_radius_m, false, layout.side_axis);
   cv::putText(m, fmt::format("t = {:.2f} s", g.t_s), {kMargin_px, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.6, kInk, 1,
               cv::LINE_AA);
+  // Away from the stair (an end-to-end trial's line and corridor) the side view is empty: say where it is.
+  const double ub = layout.side_axis.along_m({g.x_m, g.y_m});
+  const double half_view_m = (layout.view_width_px / 2.0) / layout.side.px_per_m;
+  const double centre_m = layout.side.u0_m + half_view_m - kMargin_px / layout.side.px_per_m;
+  if (std::abs(ub - centre_m) > half_view_m + scene.robot.body_length_m / 2)
+    cv::putText(m, "the robot is outside the side view: see the top view", {kMargin_px, 66},
+                cv::FONT_HERSHEY_SIMPLEX, 0.42, kInk, 1, cv::LINE_AA);
   if (!feet.recorded)
     cv::putText(m, "no foot positions recorded: feet drawn from the body pose", {kMargin_px, 44},
                 cv::FONT_HERSHEY_SIMPLEX, 0.42, kFarEdge, 1, cv::LINE_AA);
