@@ -16,6 +16,7 @@
 #include "console/model/overlay.hpp"
 #include "console/model/trial_index.hpp"
 #include "console/model/trial_source.hpp"
+#include "console/model/video_source.hpp"
 #include "console/plot/transform.hpp"
 
 namespace s2d::console {
@@ -32,6 +33,16 @@ struct FrameReport {
   std::map<std::string, plot::Rect> panels;      // panel id -> its whole rectangle
   std::map<std::string, plot::Rect> images;      // panel id -> where its image was drawn (the ROI)
   int frame = 0;
+};
+
+// The selected trial's video as the video panel plays it at cursor A (a simulated trial's: rendered
+// from its ground truth).
+struct TrialVideo {
+  std::int64_t trial_id = 0;
+  std::shared_ptr<VideoSource> source;  // null when it could not be opened: `error` says why
+  std::string error;
+  bool playing = false;                 // cursor A advances at real time while set
+  RoiImage frame;                       // the frame shown, as the texture service takes it
 };
 
 struct AppState {
@@ -61,6 +72,8 @@ struct AppState {
   std::optional<Overlay> overlay;  // the browser's trials aligned on an event (overlay_actions.hpp)
   std::optional<StudyView> study;  // the paper's figures from the store (study_actions.hpp)
   LabelState labelling;            // outcome prompt, annotations, agreement (label_actions.hpp)
+
+  std::optional<TrialVideo> video;  // the video panel's trial video (video_actions.hpp)
 
   std::string status;  // the last action's message (errors in red)
   bool status_error = false;

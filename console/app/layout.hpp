@@ -9,7 +9,8 @@
 namespace s2d::console {
 
 enum class PanelKind {
-  states, pitch, foot_force, ranges, velocity, loop_period, roi, map, events, plot, overlay, study, agreement
+  states, pitch, foot_force, ranges, velocity, loop_period, roi, map, events, plot, overlay, study, agreement,
+  video
 };
 const std::vector<std::string>& panel_kind_names();  // in enum order
 

@@ -13,6 +13,7 @@
 #include "console/app/label_script.hpp"
 #include "console/app/overlay_actions.hpp"
 #include "console/app/study_actions.hpp"
+#include "console/app/video_actions.hpp"
 #include "shared/core/error.hpp"
 
 namespace s2d::console {
@@ -44,6 +45,7 @@ const std::map<std::string, VerbRule>& rules() {
       {"backup", {{}, {}, true}},
       {"overlay", {{"channel", "align"}, {"by", "t0", "t1"}}},
       {"study", {{}, {"campaign", "figure"}}},
+      {"video", {{}, {"frames"}, true}},
       {"wait", {{}, {}}},
       // labelling (label_script.hpp)
       {"label-prompt", {{"trial"}, {}}},
@@ -81,6 +83,7 @@ void check_values(const ScriptStep& s) {
     if (k == "trial" || k == "seed") {
       if (integer(w, k, v) < 0) throw ConfigError(fmt::format("{}: {}: must be >= 0, found {}", w, k, v));
     }
+    if (k == "frames") integer(w, k, v);
     if ((k == "visible" || k == "disagreements") && v != "true" && v != "false")
       throw ConfigError(fmt::format("{}: {}: expected true or false, found '{}'", w, k, v));
     if (k == "order" && v != "asc" && v != "desc")
@@ -118,6 +121,10 @@ void check_values(const ScriptStep& s) {
     if (s.word == "auto" ? (s.args.count("min") || s.args.count("max")) : (!range || !s.word.empty()))
       throw ConfigError(fmt::format("{}: panel-y: give min=LO max=HI, or auto", w));
   }
+  if (s.verb == "video" && s.word != "play" && s.word != "pause" && s.word != "step")
+    throw ConfigError(fmt::format("{}: video: '{}' is not one of play | pause | step", w, s.word));
+  if (s.verb == "video" && s.args.count("frames") && s.word != "step")
+    throw ConfigError(fmt::format("{}: video: frames= goes with step only", w));
   if (s.verb == "export-csv" && !s.word.ends_with(".csv"))
     throw ConfigError(fmt::format("{}: export-csv: the file '{}' must end in .csv", w, s.word));
   if (s.verb == "backup" && s.word.empty())
@@ -250,6 +257,11 @@ void run_step(AppState& s, const ScriptStep& st, const ScriptRunner::Screenshot&
       if (!s.study || st.args.count("campaign")) set_study_campaign(s, campaign);
       if (st.args.count("figure")) set_study_figure(s, st.args.at("figure"));
       wait_study(s);
+    }
+    else if (st.verb == "video") {
+      open_video(s);
+      if (st.word == "step") step_video(s, st.args.count("frames") ? static_cast<int>(integer(st.where, "frames", st.args.at("frames"))) : 1);
+      else play_video(s, st.word == "play");
     }
     else if (run_label_step(s, st)) {
     } else if (st.verb == "wait") wait_loaded(s);

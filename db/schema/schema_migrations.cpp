@@ -267,7 +267,7 @@ BEGIN SELECT RAISE(ABORT, 'a trial''s start time is fixed once recorded'); END;
 
 // v4: typed column chunks, the read form of telemetry and truth (db/store/column_chunks.hpp). The rows
 // stay the record; trials.chunked_<stream> is how many rows the chunks hold, NULL while none are
-// written (a running trial). The migration step backfills the chunks of every ended trial.
+// written (a running trial). The migration backfills the chunks of every ended trial (schema.cpp).
 constexpr const char* kV4 = R"sql(
 CREATE TABLE sample_chunks (
   id INTEGER PRIMARY KEY,
@@ -346,6 +346,24 @@ CREATE TRIGGER annotations_no_delete BEFORE DELETE ON annotations
 BEGIN SELECT RAISE(ABORT, 'annotations are append-only: remove one by adding a revision with removed = 1'); END;
 )sql";
 
+// Where each foot stands in the ground truth (world x, y and terrain height z, m), for the side and
+// top views rendered from it. Rows recorded before hold NULL: not recorded. The migration rewrites the
+// chunks of every ended trial (schema.cpp), so the chunks keep one array per truth column.
+constexpr const char* kFootPositions = R"sql(
+ALTER TABLE truth ADD COLUMN foot_x_fr_m REAL;
+ALTER TABLE truth ADD COLUMN foot_x_fl_m REAL;
+ALTER TABLE truth ADD COLUMN foot_x_rr_m REAL;
+ALTER TABLE truth ADD COLUMN foot_x_rl_m REAL;
+ALTER TABLE truth ADD COLUMN foot_y_fr_m REAL;
+ALTER TABLE truth ADD COLUMN foot_y_fl_m REAL;
+ALTER TABLE truth ADD COLUMN foot_y_rr_m REAL;
+ALTER TABLE truth ADD COLUMN foot_y_rl_m REAL;
+ALTER TABLE truth ADD COLUMN foot_z_fr_m REAL;
+ALTER TABLE truth ADD COLUMN foot_z_fl_m REAL;
+ALTER TABLE truth ADD COLUMN foot_z_rr_m REAL;
+ALTER TABLE truth ADD COLUMN foot_z_rl_m REAL;
+)sql";
+
 }  // namespace
 
 const char* migration_sql(int to_version) {
@@ -362,6 +380,8 @@ const char* migration_sql(int to_version) {
       return kV5;
     case kAnnotationRevisionsVersion:
       return kAnnotationRevisions;
+    case kFootPositionsVersion:
+      return kFootPositions;
   }
   throw StoreError(fmt::format("no migration to schema version {}", to_version));
 }

@@ -14,7 +14,7 @@ s2d_add_test(test_console_app
   TIMEOUT 120)
 
 s2d_add_test(test_console_headless
-  SOURCES test_screenshot.cpp
+  SOURCES test_screenshot.cpp test_video_panel.cpp
   LIBS s2d_console_app s2d_console_test_support opencv_imgcodecs fmt::fmt
   TIMEOUT 240)
 target_compile_definitions(test_console_headless PRIVATE S2D_CONSOLE="$<TARGET_FILE:s2d-console>")
@@ -49,3 +49,15 @@ s2d_add_test(test_console_figures
 target_compile_definitions(test_console_figures PRIVATE S2D_CLI="$<TARGET_FILE:s2d>"
                                                      S2D_CONSOLE="$<TARGET_FILE:s2d-console>")
 add_dependencies(test_console_figures s2d s2d-console)
+
+# The simulated trial's rendered side/top video, from a recorded lockstep stair trial's ground truth.
+s2d_add_test(test_console_video
+  SOURCES test_rendered_video.cpp
+  LIBS s2d_console_model s2d_console_test_support opencv_imgcodecs opencv_imgproc fmt::fmt
+  TIMEOUT 120)
+
+if(S2D_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_rendered_video bench_rendered_video.cpp)
+  target_link_libraries(bench_rendered_video PRIVATE s2d_console_model s2d_console_test_support benchmark::benchmark)
+endif()
