@@ -11,7 +11,7 @@ pkgs=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libboost-math-dev
   libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
-  xvfb iproute2
+  xvfb xdotool x11-apps imagemagick iproute2
 )
 if [[ "${S2D_WITH_R:-0}" == 1 ]]; then pkgs+=(r-base-core); fi
 missing=()

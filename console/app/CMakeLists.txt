@@ -9,10 +9,11 @@ pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 add_library(s2d_console_app STATIC
   actions.cpp export_actions.cpp overlay_actions.cpp layout.cpp script.cpp options.cpp
   frame.cpp panels.cpp map_panel.cpp overlay_panel.cpp
-  gl_render.cpp headless_mode.cpp window_mode.cpp bench_mode.cpp)
+  gl_render.cpp headless_mode.cpp window_mode.cpp bench_mode.cpp
+  live_link.cpp live_actions.cpp live_panel.cpp bench_live.cpp)
 target_include_directories(s2d_console_app PUBLIC ${S2D_ROOT})
 target_link_libraries(s2d_console_app
-  PUBLIC s2d_console_model s2d_plot s2d_db s2d_shared
+  PUBLIC s2d_console_model s2d_console_dds s2d_plot s2d_db s2d_shared
   PRIVATE PkgConfig::IMGUI PkgConfig::GLFW OpenGL::OpenGL OpenGL::EGL ${CMAKE_DL_LIBS}
           opencv_imgcodecs opencv_imgproc CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 

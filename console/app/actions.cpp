@@ -1,4 +1,5 @@
 #include "console/app/actions.hpp"
+#include "console/app/live_actions.hpp"
 
 #include <fmt/format.h>
 
@@ -77,11 +78,13 @@ void select_trial(AppState& s, std::int64_t id) {
 }
 
 void wait_loaded(AppState& s) {
-  if (s.source) s.source->wait();
+  if (s.source && !s.source->live()) s.source->wait();  // a running trial loads until it ends
   on_frame(s);
 }
 
 void on_frame(AppState& s) {
+  on_live_frame(s);
+  if (s.source) s.source->poll();
   if (s.fit_pending && s.source && s.source->complete()) {
     s.fit_pending = false;
     const auto& d = s.source->data();

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "console/app/layout.hpp"
+#include "console/app/live_state.hpp"
 #include "console/model/overlay.hpp"
 #include "console/model/trial_index.hpp"
 #include "console/model/trial_source.hpp"
@@ -57,6 +58,7 @@ struct AppState {
   std::map<std::string, PanelView> panels;
 
   std::optional<Overlay> overlay;  // the browser's trials aligned on an event (overlay_actions.hpp)
+  LiveState live;                  // the agents' domain, the launcher, e-stop (live_actions.hpp)
 
   std::string status;  // the last action's message (errors in red)
   bool status_error = false;

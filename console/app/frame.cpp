@@ -8,6 +8,7 @@
 #include "console/app/actions.hpp"
 #include "console/app/export_actions.hpp"
 #include "db/store/wall_clock.hpp"
+#include "console/app/live_panel.hpp"
 #include "console/app/panels.hpp"
 #include "shared/core/error.hpp"
 
@@ -147,7 +148,9 @@ void draw_frame(AppState& s, const UiServices& services) {
   Actions actions;
   {
     draw_menu(s, actions);
+    handle_live_keys(s, actions);
     handle_keys(actions);
+    draw_live_bar(s, actions, ImGui::GetContentRegionAvail().x);
     const float status_h = ImGui::GetTextLineHeightWithSpacing() + 2;
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float body_h = avail.y - status_h;

@@ -1,11 +1,15 @@
 // --headless: the same frame as the window, into an offscreen framebuffer (EGL surfaceless), then
-// PNG files. A script runs on simulated time: frame k is at k/60 s, so a run is repeatable.
+// PNG files. A script runs on simulated time: frame k is at k/60 s, so a run is repeatable; on a DDS
+// domain it runs on the wall clock (the agent's trials do).
 #include <fmt/format.h>
 
+#include <chrono>
 #include <iostream>
+#include <thread>
 
 #include "console/app/actions.hpp"
 #include "console/app/gl_render.hpp"
+#include "console/app/live_actions.hpp"
 #include "console/app/run_modes.hpp"
 
 namespace s2d::console {
@@ -28,11 +32,25 @@ int run_headless(AppState& s, const ConsoleOptions& o, std::optional<ScriptRunne
     shot(o.screenshot);
     return 0;
   }
-  for (int frame = 0; !s.quit && !script->done(); ++frame) {
-    if (frame > kMaxFrames) throw std::runtime_error("--actions: the script runs past 10 minutes");
-    script->run_due(s, frame * kFrameDt_s, shot);
-    if (s.quit) break;
-    r.frame(s, kFrameDt_s);
+  if (on_domain(s)) {
+    // On a domain the trials run on the agent's clock: the script runs on the wall clock, as in a
+    // window, drawing ~30 frames/s so the live plots are drawn as they would be.
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    while (!s.quit && !script->done()) {
+      const auto frame_start = Clock::now();
+      script->run_due(s, std::chrono::duration<double>(frame_start - t0).count(), shot);
+      if (s.quit) break;
+      r.frame(s, kFrameDt_s);
+      std::this_thread::sleep_until(frame_start + std::chrono::milliseconds(33));
+    }
+  } else {
+    for (int frame = 0; !s.quit && !script->done(); ++frame) {
+      if (frame > kMaxFrames) throw std::runtime_error("--actions: the script runs past 10 minutes");
+      script->run_due(s, frame * kFrameDt_s, shot);
+      if (s.quit) break;
+      r.frame(s, kFrameDt_s);
+    }
   }
   if (!o.screenshot.empty()) shot(o.screenshot);
   return 0;

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "console/app/actions.hpp"
+#include "console/app/live_actions.hpp"
 #include "console/app/run_modes.hpp"
 #include "shared/core/error.hpp"
 
@@ -20,9 +21,11 @@ int main(int argc, char** argv) {
   }
   try {
     if (o->bench) return run_bench(*o);
+    if (o->bench_live) return run_bench_live(*o);
     std::optional<ScriptRunner> script;
     if (!o->actions.empty()) script.emplace(load_script(o->actions));
     AppState s = open_app(o->db, o->layout_dir);
+    if (o->domain) join_domain(s, *o->domain, o->iface, o->console_id);
     if (o->trial) select_trial(s, *o->trial);
     if (!o->layout.empty()) {
       try {

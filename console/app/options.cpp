@@ -40,6 +40,13 @@ std::optional<ConsoleOptions> parse_options(int argc, char** argv) {
   app.add_option("--layout", o.layout, "Layout name (default: the trial kind's)");
   app.add_option("--layout-dir", o.layout_dir, "Layout folder (default: assets/layouts)");
   app.add_option("--actions", o.actions, "Run this timed script of UI actions");
+  int domain = -1;
+  app.add_option("--domain", domain, "Join the agents' DDS domain N (0..232): record, watch, launch, e-stop");
+  app.add_option("--iface", o.iface, "Network interface for DDS (with --domain; default: Cyclone's choice)");
+  app.add_option("--console-id", o.console_id, "This console's id to the agent (default s2d-console-HOST-PID)");
+  app.add_flag("--bench-live", o.bench_live,
+               "Benchmark the live link: 500 Hz telemetry + 30 Hz ROI over DDS into the plot buffer");
+  app.add_option("--bench-live-s", o.bench_live_s, "Live benchmark duration, s (default 600)");
   app.add_flag("--bench", o.bench, "Benchmark: synthetic trial, open time, panning frame rate, memory");
   app.add_option("--bench-minutes", o.bench_minutes, "Benchmark trial length, minutes (default 10)");
   app.add_option("--bench-rate", o.bench_rate_hz, "Benchmark telemetry rate, Hz (default 500)");
@@ -64,6 +71,27 @@ std::optional<ConsoleOptions> parse_options(int argc, char** argv) {
     o.trial = trial;
   }
   if (o.layout_dir.empty()) o.layout_dir = default_layout_dir();
+  if (app.count("--domain")) {
+    if (domain < 0 || domain > 232)
+      throw std::invalid_argument(fmt::format("--domain: {} is outside 0..232 (0 on a real Go2)", domain));
+    o.domain = domain;
+  }
+  if (!o.iface.empty() && !o.domain) throw std::invalid_argument("--iface: needs --domain (the domain to join on it)");
+  if (!o.iface.empty()) {
+    if (o.iface.size() > 15 || o.iface.find_first_not_of(
+                                   "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.:-") != std::string::npos)
+      throw std::invalid_argument(fmt::format("--iface: '{}' is not a network interface name", o.iface));
+    if (!std::filesystem::exists("/sys/class/net/" + o.iface))
+      throw std::invalid_argument(
+          fmt::format("--iface: no network interface '{}' on this machine (see `ip link`)", o.iface));
+  }
+  if (o.console_id.size() > 63)
+    throw std::invalid_argument(fmt::format("--console-id: '{}' is longer than 63 characters", o.console_id));
+  if (o.bench_live) {
+    if (!(o.bench_live_s >= 1 && o.bench_live_s <= 7200))
+      throw std::invalid_argument(fmt::format("--bench-live-s: {} is outside [1, 7200]", o.bench_live_s));
+    return o;
+  }
   if (o.bench) {
     if (!(o.bench_minutes > 0 && o.bench_minutes <= 120))
       throw std::invalid_argument(fmt::format("--bench-minutes: {} is outside (0, 120]", o.bench_minutes));

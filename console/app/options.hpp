@@ -16,6 +16,11 @@ struct ConsoleOptions {
   std::string layout;               // --layout NAME
   std::string actions;              // --actions FILE
   std::string layout_dir;           // --layout-dir DIR (default assets/layouts)
+  std::optional<int> domain;        // --domain N: join the agents' DDS domain (0..232)
+  std::string iface;                // --iface IF: the network interface for DDS ("" = default)
+  std::string console_id;           // --console-id ID ("" = s2d-console-HOST-PID)
+  bool bench_live = false;          // --bench-live: live link figures (DDS, 500 Hz + 30 Hz ROI)
+  double bench_live_s = 600.0;      // --bench-live-s: how long, s
   bool bench = false;               // --bench
   double bench_minutes = 10.0;      // --bench-minutes
   double bench_rate_hz = 500.0;     // --bench-rate

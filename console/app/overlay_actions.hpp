@@ -16,4 +16,11 @@ void show_overlay(AppState& s, const std::string& channel, const std::string& al
                   std::optional<double> t0 = std::nullopt, std::optional<double> t1 = std::nullopt);
 void clear_overlay(AppState& s);
 
+// The overlay's own view (not linked to the trial's): the same gestures as the time plots.
+void overlay_pan(AppState& s, double dt_s);
+void overlay_zoom_about(AppState& s, double t_s, double factor);  // span *= factor about t_s
+void overlay_zoom(AppState& s, double t0_s, double t1_s);         // x range, relative s
+void overlay_zoom_y(AppState& s, double lo, double hi);
+void overlay_reset_view(AppState& s);  // back to the range it opened with, y auto
+
 }  // namespace s2d::console

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <imgui.h>
 
+#include "console/app/overlay_actions.hpp"
 #include "console/app/panels.hpp"
 
 namespace s2d::console {
@@ -21,7 +22,15 @@ void draw_overlay(PanelContext& c, const PanelSpec& p, float h) {
   sp.title = title.c_str();
   sp.height_px = h;
   sp.x = {o.view_min, o.view_max};
+  if (!o.y_auto) {
+    sp.y_auto = false;
+    sp.y = {o.y_min, o.y_max};
+  }
   sp.cursor_t = 0.0;  // the alignment event; the legend reads each trial's value there
+  if (ImGui::SmallButton("reset view")) c.actions.push_back([](AppState& st) { overlay_reset_view(st); });
+  ImGui::SameLine();
+  ImGui::TextDisabled("drag: pan  wheel: zoom  right-drag: box  double-click: reset");
+  sp.height_px = h - ImGui::GetFrameHeightWithSpacing();
   if (!plot::BeginPlot(sp)) return;
   for (const auto& t : o.traces) {
     const std::string label = fmt::format("trial {} ({})", t.trial_id, t.condition);
@@ -34,6 +43,19 @@ void draw_overlay(PanelContext& c, const PanelSpec& p, float h) {
   }
   const plot::PlotInput in = plot::EndPlot();
   c.s.report.plots[p.id] = in.transform;
+  // The same gestures as the time plots, on the overlay's own view (cursor clicks do not apply:
+  // cursor A stays on the alignment event).
+  if (in.fit) {
+    c.actions.push_back([](AppState& st) { overlay_reset_view(st); });
+    return;
+  }
+  if (in.pan_dt != 0) c.actions.push_back([dt = in.pan_dt](AppState& st) { overlay_pan(st, dt); });
+  if (in.zoom_factor != 1)
+    c.actions.push_back([t = in.zoom_about_t, f = in.zoom_factor](AppState& st) { overlay_zoom_about(st, t, f); });
+  if (in.box_x && in.box_x->span() > 1e-4)
+    c.actions.push_back([b = *in.box_x](AppState& st) { overlay_zoom(st, b.min, b.max); });
+  if (in.box_y && in.box_y->span() > 0)
+    c.actions.push_back([b = *in.box_y](AppState& st) { overlay_zoom_y(st, b.min, b.max); });
 }
 
 }  // namespace s2d::console

@@ -12,5 +12,6 @@ namespace s2d::console {
 int run_window(AppState& s, const ConsoleOptions& o, std::optional<ScriptRunner> script);
 int run_headless(AppState& s, const ConsoleOptions& o, std::optional<ScriptRunner> script);
 int run_bench(const ConsoleOptions& o);
+int run_bench_live(const ConsoleOptions& o);  // bench_live.cpp
 
 }  // namespace s2d::console

@@ -10,6 +10,7 @@
 
 #include "console/app/actions.hpp"
 #include "console/app/export_actions.hpp"
+#include "console/app/live_actions.hpp"
 #include "console/app/overlay_actions.hpp"
 #include "shared/core/error.hpp"
 
@@ -40,7 +41,19 @@ const std::map<std::string, VerbRule>& rules() {
       {"export-csv", {{}, {}, true}},
       {"backup", {{}, {}, true}},
       {"overlay", {{"channel", "align"}, {"by", "t0", "t1"}}},
+      {"overlay-zoom", {{"t0", "t1"}, {}}},
+      {"overlay-pan", {{"dt"}, {}}},
+      {"overlay-reset", {{}, {}}},
       {"wait", {{}, {}}},
+      {"start", {{}, {"kind", "cadence", "rate", "margin", "maneuver", "speed", "seed", "set", "campaign", "cell"}}},
+      {"estop", {{}, {}}},
+      {"clear", {{}, {}}},
+      {"stop", {{}, {}}},
+      {"stall", {{"ms"}, {}}},
+      {"wait-trial", {{}, {"timeout"}}},
+      {"wait-agent", {{}, {"timeout"}}},
+      {"wait-live", {{"t"}, {"timeout"}}},
+      {"follow", {{}, {}, true}},
       {"quit", {{}, {}}},
   };
   return r;
@@ -64,7 +77,11 @@ std::int64_t integer(const std::string& where, const std::string& key, const std
 void check_values(const ScriptStep& s) {
   const auto& w = s.where;
   for (const auto& [k, v] : s.args) {
-    if (k == "t" || k == "t0" || k == "t1" || k == "dt" || k == "min" || k == "max" || k == "rate") number(w, k, v);
+    if (k == "t" || k == "t0" || k == "t1" || k == "dt" || k == "min" || k == "max" || k == "rate" || k == "margin" ||
+        k == "speed" || k == "timeout")
+      number(w, k, v);
+    if (k == "ms" && (integer(w, k, v) < 0 || integer(w, k, v) > 60000))
+      throw ConfigError(fmt::format("{}: ms: {} is outside [0, 60000]", w, v));
     if (k == "trial" || k == "seed") {
       if (integer(w, k, v) < 0) throw ConfigError(fmt::format("{}: {}: must be >= 0, found {}", w, k, v));
     }
@@ -83,6 +100,9 @@ void check_values(const ScriptStep& s) {
     if (s.verb == "filter" && k == "kind") one_of({"stair", "corridor", "line", "e2e"});
     if (s.verb == "filter" && k == "cadence") one_of({"settle", "continuous"});
     if (s.verb == "filter" && k == "status") one_of({"running", "finished", "aborted", "interrupted"});
+    if (s.verb == "start" && k == "kind") one_of({"stair", "corridor", "line", "e2e"});
+    if (s.verb == "start" && k == "cadence") one_of({"settle", "continuous"});
+    if (s.verb == "start" && k == "maneuver") one_of({"split", "inplace"});
     if (s.verb == "filter" && k == "source")
       one_of({"trace_criterion", "trace_pitch_only", "operator", "blind_coder", "ground_truth"});
     if (k == "by" && !parse_sort_key(v)) {
@@ -105,6 +125,8 @@ void check_values(const ScriptStep& s) {
     if (s.word == "auto" ? (s.args.count("min") || s.args.count("max")) : (!range || !s.word.empty()))
       throw ConfigError(fmt::format("{}: panel-y: give min=LO max=HI, or auto", w));
   }
+  if (s.verb == "follow" && s.word != "on" && s.word != "off")
+    throw ConfigError(fmt::format("{}: follow: expected on or off, found '{}'", w, s.word));
   if (s.verb == "export-csv" && !s.word.ends_with(".csv"))
     throw ConfigError(fmt::format("{}: export-csv: the file '{}' must end in .csv", w, s.word));
   if (s.verb == "backup" && s.word.empty())
@@ -139,9 +161,6 @@ std::vector<ScriptStep> parse_script(const std::string& text, const std::string&
                                     s.where, s.at_s, last_at));
     last_at = s.at_s;
     s.verb = tok[2];
-    if (s.verb == "start" || s.verb == "estop" || s.verb == "clear")
-      throw ConfigError(fmt::format("{}: {}: needs --domain (the live console, which this build does not have yet)",
-                                    s.where, s.verb));
     const auto rule = rules().find(s.verb);
     if (rule == rules().end()) {
       std::string verbs;
@@ -217,7 +236,36 @@ void run_step(AppState& s, const ScriptStep& st, const ScriptRunner::Screenshot&
       show_overlay(s, st.args.at("channel"), st.args.at("align"), st.args.count("by") ? st.args.at("by") : "cadence",
                    opt("t0"), opt("t1"));
     }
+    else if (st.verb == "overlay-zoom") overlay_zoom(s, num("t0"), num("t1"));
+    else if (st.verb == "overlay-pan") overlay_pan(s, num("dt"));
+    else if (st.verb == "overlay-reset") overlay_reset_view(s);
     else if (st.verb == "wait") wait_loaded(s);
+    else if (st.verb == "start") {
+      LaunchForm f = s.live.launch;
+      const auto get = [&](const char* k, std::string& out) { if (st.args.count(k)) out = st.args.at(k); };
+      get("kind", f.kind), get("cadence", f.cadence), get("maneuver", f.maneuver), get("campaign", f.campaign);
+      get("cell", f.cell);
+      if (st.args.count("rate")) f.rate_hz = num("rate");
+      if (st.args.count("margin")) f.margin_deg = num("margin");
+      if (st.args.count("speed")) f.speed_mps = num("speed");
+      if (st.args.count("seed")) f.seed = integer(st.where, "seed", st.args.at("seed"));
+      if (st.args.count("set")) {
+        f.settings.clear();
+        std::stringstream ss(st.args.at("set"));
+        for (std::string one; std::getline(ss, one, ',');) f.settings.push_back(one);
+      }
+      set_launch(s, f);
+      start_trial(s);
+    } else if (st.verb == "estop") estop(s);
+    else if (st.verb == "clear") {  // a script line is the deliberate second step itself
+      request_clear(s);
+      confirm_clear(s);
+    } else if (st.verb == "stop") stop_trial(s);
+    else if (st.verb == "stall") stall(s, static_cast<int>(integer(st.where, "ms", st.args.at("ms"))));
+    else if (st.verb == "wait-trial") wait_trial(s, st.args.count("timeout") ? num("timeout") : 300.0);
+    else if (st.verb == "wait-live") wait_live(s, num("t"), st.args.count("timeout") ? num("timeout") : 60.0);
+    else if (st.verb == "wait-agent") wait_agent(s, st.args.count("timeout") ? num("timeout") : 30.0);
+    else if (st.verb == "follow") set_follow(s, st.word == "on");
     else if (st.verb == "quit") quit(s);
   } catch (const ConfigError& e) {
     throw ConfigError(fmt::format("{}: {}", st.where, e.what()));

@@ -9,7 +9,13 @@
 //   filter [campaign= kind= cadence= status= rate= seed= source= outcome=]   (no fields: clear)
 //   sort by=KEY [order=asc|desc]
 //   screenshot FILE.png        wait (until the opened trial has loaded)      quit
-// `start`, `estop` and `clear` belong to the live console and are refused until it joins a domain.
+// Live (with --domain; refused with "needs --domain" otherwise):
+//   start [kind= cadence= rate= margin= maneuver= speed= seed= set=a.b=v,c.d=w campaign= cell=]
+//   estop    clear (the script line is the confirm)    stop    follow on|off
+//   stall ms=N (the UI thread blocks N ms)    wait-trial [timeout=S] (until the live trial is in the store)
+//   wait-agent [timeout=S] (until an agent's status came and it reads our commands)
+//   wait-live t=S [timeout=S] (until the live trial on screen reaches trial time S, or ends)
+//   overlay-zoom t0= t1=    overlay-pan dt=    overlay-reset   (the overlay's own view)
 #pragma once
 #include <functional>
 #include <map>

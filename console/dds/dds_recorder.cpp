@@ -313,8 +313,11 @@ TrialTrack* DdsRecorder::Impl::open_trial(const EventMsg& e, SteadyTime now, Loc
   t->info.kind = spec->kind;
   t->last_heard = now;
   t->silence_s = trial_silence_s(e.json, opt.agent_silence_s);
+  t->tap = opt.tap;
+  if (opt.tap) opt.tap->trial_opened(e.trial_uid, t->info.trial_id, t->info.kind, e.json);
   auto store_event = [&](const TrialEvent& ev) {
     t->store->record(ev);
+    if (opt.tap) opt.tap->event(e.trial_uid, ev);
     ++t->info.received.events;
   };
   store_event(event_from_text(e.t_s, e.kind, e.detail));
@@ -483,10 +486,11 @@ void DdsRecorder::Impl::finish_closing(const std::vector<std::uint64_t>& uids, L
     closed.push_back(t->info);
     ++st.closed_trials;
     closing.erase(uid);
-    if (opt.on_trial_closed) {
+    if (opt.on_trial_closed || opt.tap) {
       const TrialRecording info = closed.back();
       lock.unlock();
-      opt.on_trial_closed(info);
+      if (opt.tap) opt.tap->trial_closed(info);
+      if (opt.on_trial_closed) opt.on_trial_closed(info);
       lock.lock();
     }
   }

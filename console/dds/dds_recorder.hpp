@@ -43,6 +43,22 @@ namespace s2d::console {
 
 struct TrialRecording;
 
+// What the recorder hands to the store, also handed to a watcher (the live console's plots), so the
+// live view holds exactly the samples the store was given. Called with the recorder's lock held, on
+// Cyclone's receive thread (streams) or the recorder's thread (opened, events): keep it short and never
+// call back into the recorder. trial_closed comes after the store has the trial, with no lock held.
+struct RecorderTap {
+  virtual ~RecorderTap() = default;
+  virtual void trial_opened(std::uint64_t trial_uid, std::int64_t trial_id, const std::string& kind,
+                            const std::string& config_json) = 0;
+  // stamp_ns: the agent's wall clock when it published the iteration (for latency figures).
+  virtual void telemetry(std::uint64_t trial_uid, const TelemetrySample& s, std::int64_t stamp_ns) = 0;
+  virtual void truth(std::uint64_t trial_uid, const TruthSample& s) = 0;  // on trial time
+  virtual void frame(std::uint64_t trial_uid, const db::RoiFrame& f) = 0;
+  virtual void event(std::uint64_t trial_uid, const TrialEvent& e) = 0;
+  virtual void trial_closed(const TrialRecording& r) = 0;
+};
+
 struct DdsRecorderOptions {
   std::string db_path;                   // the trial store (created if missing)
   double agent_silence_s = 1.5;          // quiet this long mid-trial -> interrupted, s
@@ -59,6 +75,8 @@ struct DdsRecorderOptions {
   // Called on the recording thread when a trial closes (for progress displays and `s2d record`), with
   // no lock held: it may call stats() and trials(), never stop().
   std::function<void(const TrialRecording&)> on_trial_closed;
+  // Sees every sample and event recorded (nullptr: none); must outlive the recorder's stop().
+  RecorderTap* tap = nullptr;
 };
 
 // Samples refused before they reach the store, by reason.

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -63,6 +64,7 @@ struct TrialClient::Impl {
   std::condition_variable changed;
   std::vector<AgentEvent> received;
   std::optional<AgentStatusInfo> last_status;
+  std::map<std::string, std::pair<AgentStatusInfo, std::chrono::steady_clock::time_point>> by_agent;
   std::optional<std::chrono::steady_clock::time_point> last_heard;
   std::uint64_t next_seq = 1;
   std::uint64_t heartbeats = 0;
@@ -104,10 +106,12 @@ struct TrialClient::Impl {
           },
           1024);
       std::optional<AgentStatusInfo> st;
+      std::vector<AgentStatusInfo> all;
       status.take(
           [&](const s2d_msg_AgentStatus& s, const dds_sample_info_t&) {
             try {
               st = status_from_wire(s);
+              all.push_back(*st);
             } catch (const msg::WireError&) {
             }
           },
@@ -115,6 +119,8 @@ struct TrialClient::Impl {
       if (!got.empty() || st) {
         std::lock_guard lock(m);
         received.insert(received.end(), got.begin(), got.end());
+        const auto now = std::chrono::steady_clock::now();
+        for (auto& a : all) by_agent[a.agent_id] = {std::move(a), now};
         if (st) last_status = st;
         last_heard = std::chrono::steady_clock::now();
         changed.notify_all();
@@ -225,6 +231,21 @@ double TrialClient::seconds_since_agent_heard() const {
 std::vector<AgentEvent> TrialClient::events() const {
   std::lock_guard lock(impl_->m);
   return impl_->received;
+}
+
+std::vector<AgentEvent> TrialClient::events_from(std::size_t first) const {
+  std::lock_guard lock(impl_->m);
+  if (first >= impl_->received.size()) return {};
+  return {impl_->received.begin() + static_cast<std::ptrdiff_t>(first), impl_->received.end()};
+}
+
+std::vector<AgentSeen> TrialClient::agents() const {
+  std::lock_guard lock(impl_->m);
+  std::vector<AgentSeen> out;
+  const auto now = std::chrono::steady_clock::now();
+  for (const auto& [id, p] : impl_->by_agent)
+    out.push_back({p.first, std::chrono::duration<double>(now - p.second).count()});
+  return out;
 }
 
 std::uint64_t TrialClient::heartbeats_sent() const {

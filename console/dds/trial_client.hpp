@@ -31,6 +31,12 @@ struct AgentEvent {
   std::string json;               // started: the configuration; finished/aborted: the summary
 };
 
+// An agent seen on the domain: its newest status and how long ago it came.
+struct AgentSeen {
+  AgentStatusInfo status;
+  double age_s = 0;  // since its newest status arrived, s
+};
+
 class TrialClient {
  public:
   // console_id: who this console is to the agent (the lease is held by it), 1..63 characters.
@@ -61,6 +67,10 @@ class TrialClient {
   double seconds_since_agent_heard() const;
 
   std::vector<AgentEvent> events() const;  // every event received, in order
+  // The events from index `first` of events() on (what a frame loop has not seen yet).
+  std::vector<AgentEvent> events_from(std::size_t first) const;
+  // Every agent whose status has arrived, by agent_id.
+  std::vector<AgentSeen> agents() const;
   std::uint64_t heartbeats_sent() const;
 
   struct Impl;

@@ -145,7 +145,9 @@ void record_event(TrialTrack& t, const EventMsg& e, SteadyTime now, double grace
     detail += detail.empty() ? e.json : " " + e.json;
     t.info.end_summary_json = e.json;
   }
-  t.store->record(event_from_text(e.t_s, e.kind, detail));
+  const TrialEvent ev = event_from_text(e.t_s, e.kind, detail);
+  t.store->record(ev);
+  if (t.tap) t.tap->event(t.info.trial_uid, ev);
   ++t.info.received.events;
   if (is_end(e.kind) && !t.close_at) {
     t.close_at =
@@ -196,6 +198,7 @@ void record_telemetry(TrialTrack& t, const msg::TelemetryWire& w, DdsRecorderSta
   t.info.telemetry_late = t.telemetry_order.late;
   if (order == SeqVerdict::next) t.clock.add_telemetry(t_s, w.stamp_ns);
   t.store->record(w.sample);
+  if (t.tap) t.tap->telemetry(t.info.trial_uid, w.sample, w.stamp_ns);
   ++t.info.received.telemetry;
   if (!t.pending_truth.empty()) {
     auto held = std::move(t.pending_truth);
@@ -213,7 +216,9 @@ void record_frame(TrialTrack& t, msg::RoiImageWire w, DdsRecorderStats& st) {
   accept(t.frame_order, order, w.seq, w.t_s);
   t.info.frame_seq_gaps = t.frame_order.missing;
   t.info.frame_late = t.frame_order.late;
-  t.store->record(db::RoiFrame{w.t_s, w.width_px, w.height_px, std::move(w.encoding), std::move(w.data)});
+  db::RoiFrame f{w.t_s, w.width_px, w.height_px, std::move(w.encoding), std::move(w.data)};
+  if (t.tap) t.tap->frame(t.info.trial_uid, f);
+  t.store->record(std::move(f));
   ++t.info.received.frames;
 }
 
@@ -238,6 +243,7 @@ void record_truth(TrialTrack& t, PendingTruth p, DdsRecorderStats& st) {
   t.last_truth_t_s = *trial_t;
   p.sample.t_s = *trial_t;
   t.store->record(p.sample);
+  if (t.tap) t.tap->truth(t.info.trial_uid, p.sample);
   ++t.info.received.truth;
 }
 

@@ -61,6 +61,7 @@ struct TrialTrack {
   std::optional<SteadyTime> close_at;       // finished/aborted seen: close at this time
   db::TrialStatus close_status = db::TrialStatus::finished;
   std::string close_note;
+  RecorderTap* tap = nullptr;  // the live view's copy of what the store is given
 };
 
 // A trial event copied out of the DDS loan.

@@ -25,6 +25,9 @@ struct Overlay {
   std::vector<std::int64_t> without_event;   // trials that have no event of the alignment kind
   double t_min = 0, t_max = 0;               // span of every trace, relative s
   double view_min = 0, view_max = 0;         // the x range the panel shows, relative s
+  double home_min = 0, home_max = 0;         // the range it opened with (reset goes back to it), relative s
+  bool y_auto = true;                        // fit y to what is shown; else y_min..y_max (box zoom)
+  double y_min = 0, y_max = 1;
 };
 
 // The colour-by conditions: cadence, rate, kind, seed, status, campaign.

@@ -230,23 +230,31 @@ const RoiImage* RecordedSource::frame_at(double t_s) {
   const double ft = d_.frame_t_s[index];
   const auto frames = store_->frames(d_.info.id, {ft, ft}, true);
   if (frames.empty()) return nullptr;
-  const cv::Mat raw(1, static_cast<int>(frames[0].data.size()), CV_8UC1, const_cast<std::uint8_t*>(frames[0].data.data()));
-  const cv::Mat img = cv::imdecode(raw, cv::IMREAD_COLOR);
-  if (img.empty()) return nullptr;
-  cv::Mat rgba;
-  cv::cvtColor(img, rgba, cv::COLOR_BGR2RGBA);
-  RoiImage out;
-  out.index = index;
-  out.t_s = ft;
-  out.width = rgba.cols;
-  out.height = rgba.rows;
-  out.rgba.assign(rgba.data, rgba.data + rgba.total() * rgba.elemSize());
-  if (d_.context.line_pipeline) out.line = detect_on_crop(img, *d_.context.line_pipeline);
-  image_ = std::move(out);
+  auto out = decode_roi_frame(frames[0].data, index, ft, d_.context);
+  if (!out) return nullptr;
+  image_ = std::move(*out);
   return &*image_;
 }
 
 }  // namespace
+
+std::optional<RoiImage> decode_roi_frame(const std::vector<std::uint8_t>& bytes, std::size_t index, double t_s,
+                                         const TrialContext& context) {
+  if (bytes.empty()) return std::nullopt;
+  const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<std::uint8_t*>(bytes.data()));
+  const cv::Mat img = cv::imdecode(raw, cv::IMREAD_COLOR);
+  if (img.empty()) return std::nullopt;
+  cv::Mat rgba;
+  cv::cvtColor(img, rgba, cv::COLOR_BGR2RGBA);
+  RoiImage out;
+  out.index = index;
+  out.t_s = t_s;
+  out.width = rgba.cols;
+  out.height = rgba.rows;
+  out.rgba.assign(rgba.data, rgba.data + rgba.total() * rgba.elemSize());
+  if (context.line_pipeline) out.line = detect_on_crop(img, *context.line_pipeline);
+  return out;
+}
 
 std::unique_ptr<TrialSource> open_recorded(const std::string& db_path, std::int64_t trial_id) {
   return std::make_unique<RecordedSource>(db_path, trial_id);

@@ -73,7 +73,17 @@ class TrialSource {
   virtual void wait() const = 0;  // until complete
   // The latest ROI frame at or before t (zero-order hold), decoded; nullptr if none.
   virtual const RoiImage* frame_at(double t_s) = 0;
+  // Once per frame on the UI thread, before drawing: a live source moves what arrived since the last
+  // frame (events, frame times) into data(); a recorded one has nothing to do.
+  virtual void poll() {}
+  // True while the trial is still running on an agent (a LiveSource before its trial closed).
+  virtual bool live() const { return false; }
 };
+
+// Decodes an encoded ROI frame and runs the line pipeline on it with the trial's parameters;
+// nullopt if the bytes do not decode.
+std::optional<RoiImage> decode_roi_frame(const std::vector<std::uint8_t>& bytes, std::size_t index, double t_s,
+                                         const TrialContext& context);
 
 // Opens trial `id` of the store at `db_path` read-only; throws ConfigError if the store or the trial
 // does not exist. Reading continues on a thread; the destructor stops and joins it.

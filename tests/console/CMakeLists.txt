@@ -9,7 +9,8 @@ s2d_add_test(test_console_plot
   TIMEOUT 60)
 
 s2d_add_test(test_console_app
-  SOURCES test_actions.cpp test_layout.cpp test_script.cpp test_browser.cpp test_export.cpp
+  SOURCES test_actions.cpp test_layout.cpp test_script.cpp test_browser.cpp test_export.cpp test_live_source.cpp
+          test_overlay_view.cpp
   LIBS s2d_console_app s2d_console_test_support fmt::fmt
   TIMEOUT 120)
 

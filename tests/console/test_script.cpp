@@ -56,10 +56,27 @@ TEST(Script, BadLinesNameFileLineAndField) {
 }
 
 TEST(Script, LiveActionsAreRefusedUntilTheConsoleJoinsADomain) {
-  EXPECT_NE(refusal("at 0.5 start kind=stair cadence=settle rate=15 seed=3\n")
+  // They parse (every field checked first) and are refused when run on a console with no --domain.
+  test::ScratchDir d;
+  AppState s = open_app(d.file("t.sqlite"), default_layout_dir());
+  const auto none = [](const std::string&) {};
+  const auto run_refusal = [&](const std::string& text) {
+    const auto steps = parse_script(text, "demo.actions");
+    try {
+      run_step(s, steps.at(0), none);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(run_refusal("at 0.5 start kind=stair cadence=settle rate=15 seed=3\n")
                 .find("demo.actions:1: start: needs --domain"),
             std::string::npos);
-  EXPECT_NE(refusal("at 2.0 estop\n").find("estop: needs --domain"), std::string::npos);
+  EXPECT_NE(run_refusal("at 2.0 estop\n").find("estop: needs --domain"), std::string::npos);
+  EXPECT_NE(run_refusal("at 2.0 clear\n").find("clear: needs --domain"), std::string::npos);
+  EXPECT_EQ(refusal("at 1 start kind=stairs\n"), "demo.actions:1: kind: 'stairs' is not one of stair | corridor | line | e2e");
+  EXPECT_EQ(refusal("at 1 stall ms=99999\n"), "demo.actions:1: ms: 99999 is outside [0, 60000]");
+  EXPECT_EQ(refusal("at 1 follow maybe\n"), "demo.actions:1: follow: expected on or off, found 'maybe'");
 }
 
 TEST(Script, DrivesTheSameActionsAsTheUi) {
