@@ -21,8 +21,14 @@ function(s2d_add_test name)
   endif()
   # ${serial} and ${T_PROPERTIES} before ENVIRONMENT: with an ENV of its own, ENVIRONMENT's list reaches set_tests_properties
   # as separate words, and whatever follows it is lost.
+  # The ENVIRONMENT list goes to set_tests_properties as one value: its ';' escaped, or every entry past
+  # the first would be read as a property name and dropped (CYCLONEDDS_URI was, before).
+  set(_env "S2D_ASSETS=${S2D_ASSETS_DIR}")
+  foreach(e IN LISTS T_ENV)
+    string(APPEND _env "\\\\\\;${e}")
+  endforeach()
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
-    PROPERTIES TIMEOUT ${T_TIMEOUT} ${serial} ${T_PROPERTIES} ENVIRONMENT "S2D_ASSETS=${S2D_ASSETS_DIR};${T_ENV}")
+    PROPERTIES TIMEOUT ${T_TIMEOUT} ${serial} ${T_PROPERTIES} ENVIRONMENT "${_env}")
 endfunction()
 
 file(GLOB _suites LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)

@@ -12,7 +12,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -24,7 +26,6 @@
 #include "console/app/live_actions.hpp"
 #include "console/app/live_link.hpp"
 #include "console/app/run_modes.hpp"
-#include "console/dds/latency_histogram.hpp"
 #include "db/store/trial_store.hpp"
 #include "shared/dds/dds.hpp"
 #include "shared/dds/topics.hpp"
@@ -119,6 +120,13 @@ std::vector<std::vector<std::uint8_t>> camera_jpegs(int w, int h) {
   _exit(code);
 }
 
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string one;
+  in >> one;
+  return one;
+}
+
 }  // namespace
 
 int run_bench_live(const ConsoleOptions& o) {
@@ -136,7 +144,9 @@ int run_bench_live(const ConsoleOptions& o) {
   std::cout << fmt::format("bench-live: {} s of 500 Hz telemetry + 30 Hz ROI on domain {}, publisher pid {}, "
                            "store {}, frame {}x{}\n",
                            o.bench_live_s, domain, child, db.string(), o.width, o.height);
-  LatencyHistogram latency;
+  std::vector<double> latency_ms;  // one per telemetry sample: stamp -> the frame that first drew it
+  latency_ms.reserve(static_cast<std::size_t>(o.bench_live_s * kTelemetryHz) + 1024);
+  double frame_ms_sum = 0;
   std::int64_t frames = 0, measured = 0;
   std::size_t drawn = 0;
   std::shared_ptr<LiveSource> src;
@@ -144,7 +154,8 @@ int run_bench_live(const ConsoleOptions& o) {
     AppState s = open_app(db.string(), o.layout_dir);
     join_domain(s, domain, o.iface, "bench-live-console");
     HeadlessRenderer r(o.width, o.height);
-    const auto t_end = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.bench_live_s + 60);
+    const auto t_begin = std::chrono::steady_clock::now();
+    const auto t_end = t_begin + std::chrono::duration<double>(o.bench_live_s + 60);
     while (std::chrono::steady_clock::now() < t_end) {
       const auto frame_start = std::chrono::steady_clock::now();
       // Rows published before the frame's build are the ones this frame draws.
@@ -152,16 +163,19 @@ int run_bench_live(const ConsoleOptions& o) {
       r.frame(s, 1.0 / 60);
       r.finish();
       ++frames;
+      frame_ms_sum += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
       if (!src) src = s.live.link->newest();
       if (src && drawn < ready) {
         const std::int64_t now_ns = dds::wall_clock_ns();
-        for (std::size_t i = drawn; i < ready; ++i) latency.add(now_ns - src->stamp_ns(i));
+        for (std::size_t i = drawn; i < ready; ++i)
+          latency_ms.push_back(static_cast<double>(now_ns - src->stamp_ns(i)) * 1e-6);
         measured += static_cast<std::int64_t>(ready - drawn);
         drawn = ready;
       }
       if (src && src->complete() && drawn == src->data().telemetry.ready()) break;
       std::this_thread::sleep_until(frame_start + std::chrono::microseconds(16667));
     }
+    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count();
     std::string line(64, '\0');
     const auto n = read(fds[0], line.data(), line.size());
     line.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
@@ -183,16 +197,20 @@ int run_bench_live(const ConsoleOptions& o) {
     const auto store = db::TrialStore::open(db.string(), db::TrialStore::Access::read_only);
     const auto trials = store.trials();
     const std::int64_t committed = trials.empty() ? -1 : trials.back().rows.telemetry;
-    const auto q = latency.summary();
+    std::sort(latency_ms.begin(), latency_ms.end());
+    const auto quantile = [&](double q) {
+      return latency_ms.empty() ? 0.0 : latency_ms[static_cast<std::size_t>(q * static_cast<double>(latency_ms.size() - 1))];
+    };
     std::cout << fmt::format(
         "bench-live: telemetry sent {}, in the plot buffer {} (missing {}), buffer gaps {}, store rows {}; ROI sent {}, "
         "taken {}\n",
         sent, rows, sent - static_cast<long>(rows), gaps, committed, roi_sent, st.taken.frames);
     std::cout << fmt::format(
         "bench-live: sample -> first frame drawing it: p50 {:.1f} ms, p99 {:.1f} ms, max {:.1f} ms over {} samples; "
-        "{} frames ({:.1f}/s); DDS one-way telemetry p99 {:.2f} ms\n",
-        q.p50_us / 1e3, q.p99_us / 1e3, q.max_us / 1e3, measured, frames,
-        static_cast<double>(frames) / (o.bench_live_s + 1), st.telemetry_latency.p99_us / 1e3);
+        "{} frames ({:.1f}/s, {:.1f} ms each to build and draw); DDS one-way telemetry p99 {:.2f} ms; load {}\n",
+        quantile(0.5), quantile(0.99), quantile(1.0), measured, frames, static_cast<double>(frames) / elapsed_s,
+        frame_ms_sum / static_cast<double>(std::max<std::int64_t>(frames, 1)), st.telemetry_latency.p99_us / 1e3,
+        load_average());
     (void)recs;
   }
   std::filesystem::remove(db);

@@ -92,7 +92,10 @@ void draw_status(AppState& s) {
   if (s.source) {
     const TrialData& d = s.source->data();
     left = fmt::format("trial {}  {}  ", d.info.id, d.info.kind);
-    if (!s.source->complete())
+    if (s.source->live())
+      left += fmt::format("LIVE {} telemetry, {} truth, {} events, {} frames, t {:.2f} s  ", d.telemetry.ready(),
+                          d.truth.ready(), d.events.size(), d.frame_t_s.size(), d.t_last());
+    else if (!s.source->complete())
       left += fmt::format("loading {}/{} telemetry rows  ", d.telemetry.ready(), d.telemetry.capacity());
     else
       left += fmt::format("{} telemetry, {} truth, {} events, {} frames  ", d.telemetry.ready(), d.truth.ready(),

@@ -87,6 +87,7 @@ void take_answers(AppState& s, LiveLink& l) {
     if (ours && s.live.start_seq && e.command_seq == *s.live.start_seq) {
       if (e.kind == "accepted") {
         s.live.launched_uid = e.trial_uid;
+        s.live.file_uid = e.trial_uid;
         s.live.start_seq.reset();
         s.live.refusal.clear();
         said(s, fmt::format("trial {} accepted: {}", e.trial_uid, e.detail));
@@ -259,11 +260,18 @@ void on_live_frame(AppState& s) {
   }
   for (const auto& end : l.take_ended()) {
     if (s.live.launched_uid && end.trial_uid == *s.live.launched_uid) s.live.launched_uid.reset();
-    try {
-      file_in_campaign(s, end.trial_id, s.live.launched);
-    } catch (const std::exception& e) {
-      refused(s, fmt::format("trial {}: filing under campaign '{}': {}", end.trial_id, s.live.launched.campaign, e.what()));
+    if (s.live.file_uid == end.trial_uid) {  // ours: filed as launched; a watched trial is not
+      s.live.file_uid.reset();
+      try {
+        file_in_campaign(s, end.trial_id, s.live.launched);
+      } catch (const std::exception& e) {
+        refused(s, fmt::format("trial {}: filing under campaign '{}': {}", end.trial_id, s.live.launched.campaign,
+                               e.what()));
+      }
     }
+    // The link lets go of it: the UI's source (if it still shows it) is then its only owner, and the
+    // columns' memory goes when the operator opens another trial.
+    l.forget(end.trial_id);
     s.live.finished_trials.push_back(end.trial_id);
     on_live_trial_finished(s, end.trial_id);
   }

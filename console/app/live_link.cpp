@@ -14,9 +14,9 @@
 namespace s2d::console {
 namespace {
 
-// A 10-minute 500 Hz trial is 300k rows; the columns are allocated untouched, so room for an hour
-// costs address space only.
-constexpr std::size_t kLiveCapacityRows = std::size_t{1} << 21;
+// A 10-minute 500 Hz trial is 300k rows; the columns are allocated untouched, so the room costs
+// address space until rows are written.
+constexpr std::size_t kLiveCapacityRows = std::size_t{1} << 20;  // > 600 s (the agent's longest) at 1 kHz
 
 // Points CYCLONEDDS_URI at a configuration selecting `iface` (before the participant is made).
 void select_interface(const std::string& iface) {
@@ -74,7 +74,11 @@ std::shared_ptr<LiveSource> LiveLink::by_uid(std::uint64_t uid) const {
   return it == sources_.end() ? nullptr : it->second;
 }
 
-std::shared_ptr<LiveSource> LiveLink::newest() const { return by_uid(newest_uid_); }
+std::shared_ptr<LiveSource> LiveLink::newest() const {
+  std::lock_guard lock(m_);
+  const auto it = sources_.find(newest_uid_);
+  return it == sources_.end() ? nullptr : it->second;
+}
 
 std::optional<std::int64_t> LiveLink::newest_id() const {
   const auto s = newest();
@@ -93,6 +97,15 @@ std::shared_ptr<LiveSource> LiveLink::source_of(std::int64_t trial_id) const {
 std::vector<LiveTrialEnd> LiveLink::take_ended() {
   std::lock_guard lock(m_);
   return std::exchange(ended_, {});
+}
+
+void LiveLink::forget(std::int64_t trial_id) {
+  std::lock_guard lock(m_);
+  const auto it = uid_of_.find(trial_id);
+  if (it == uid_of_.end()) return;
+  if (it->second != newest_uid_) sources_.erase(it->second);
+  else sources_.at(it->second).reset();  // newest() is then nullptr until the next trial opens
+  uid_of_.erase(it);
 }
 
 void LiveLink::trial_opened(std::uint64_t uid, std::int64_t trial_id, const std::string& kind,

@@ -48,6 +48,7 @@ class LiveLink final : public RecorderTap {
   std::optional<std::int64_t> newest_id() const;
   std::shared_ptr<LiveSource> source_of(std::int64_t trial_id) const;
   std::vector<LiveTrialEnd> take_ended();  // trials closed in the store since the last call
+  void forget(std::int64_t trial_id);      // drops the link's hold on a closed trial's source
 
   // RecorderTap (the recorder's threads)
   void trial_opened(std::uint64_t uid, std::int64_t trial_id, const std::string& kind,

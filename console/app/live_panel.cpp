@@ -105,9 +105,9 @@ void draw_estop(AppState& s, Actions& act, float h) {
   if (!s.live.clear_confirm) {
     if (ImGui::Button("Clear e-stop...", ImVec2(130, 0))) act.push_back([](AppState& st) { request_clear(st); });
   } else {
-    if (ImGui::Button("Confirm clear", ImVec2(90, 0))) act.push_back([](AppState& st) { confirm_clear(st); });
+    if (ImGui::Button("Confirm", ImVec2(78, 0))) act.push_back([](AppState& st) { confirm_clear(st); });
     ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(36, 0))) act.push_back([](AppState& st) { cancel_clear(st); });
+    if (ImGui::Button("Cancel", ImVec2(48, 0))) act.push_back([](AppState& st) { cancel_clear(st); });
   }
 }
 

@@ -32,6 +32,7 @@ struct LiveState {
   std::optional<std::uint64_t> start_seq;   // our start command, answer not yet seen
   std::optional<std::uint64_t> launched_uid;  // the trial our start began (accepted), until it ends
   LaunchForm launched;                      // the form it was started with (campaign, cell)
+  std::optional<std::uint64_t> file_uid;    // our accepted trial, filed under `launched`'s campaign once stored
   std::optional<std::int64_t> shown_trial;  // store id of the live trial on screen
   bool follow = true;                       // the view follows the live trial's newest sample
   double follow_span_s = 20;                // shown span while following, s

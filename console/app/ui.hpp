@@ -12,10 +12,11 @@ struct UiServices {
   std::function<void*(const RoiImage&)> texture;
 };
 
-// How often the window draws: 60 frames/s, but 20 while a trial loads, so that on a 2-core machine
-// the loader thread gets the CPU rather than frames that only show rows coming in.
+// How often the window draws: 60 frames/s, but 20 while a recorded trial loads, so that on a 2-core
+// machine the loader thread gets the CPU rather than frames that only show rows coming in. A live
+// trial is drawn at 60: its rows come at the agent's pace and its latency to the screen counts.
 inline double frame_period_s(const AppState& s) {
-  return s.source && !s.source->complete() ? 1.0 / 20 : 1.0 / 60;
+  return s.source && !s.source->complete() && !s.source->live() ? 1.0 / 20 : 1.0 / 60;
 }
 
 // Call between ImGui::NewFrame() and ImGui::Render().

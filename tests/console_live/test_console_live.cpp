@@ -60,7 +60,8 @@ TEST(ConsoleLive, LaunchedTrialSurvivesAStalledFrameAndEveryStoredSampleIsPlotte
   const db::TrialInfo info = store.trial(id);
   EXPECT_EQ(info.status, db::TrialStatus::finished) << info.status_note;
   EXPECT_EQ(info.status_note.find("heartbeat lost"), std::string::npos) << info.status_note;
-  const auto src = s.live.link->source_of(id);
+  ASSERT_EQ(s.live.shown_trial, id);  // the trial drawn live is the one the store closed
+  const auto src = std::dynamic_pointer_cast<LiveSource>(s.source);
   ASSERT_NE(src, nullptr);
   ASSERT_TRUE(src->complete());
   const auto stored = store.telemetry(id, {});
