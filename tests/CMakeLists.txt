@@ -1,5 +1,6 @@
 # GoogleTest suites, one subfolder per part of the project; run with ctest.
 find_package(GTest REQUIRED)
+set(S2D_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 include(GoogleTest)
 
 # s2d_add_test(NAME [SERIAL] SOURCES src... LIBS lib... [TIMEOUT s] [ENV k=v...] [PROPERTIES k v...]): one
@@ -19,16 +20,16 @@ function(s2d_add_test name)
   if(T_SERIAL)
     set(serial RUN_SERIAL TRUE)  # real-time tests: no other ctest test competes for the cores
   endif()
-  # ${serial} and ${T_PROPERTIES} before ENVIRONMENT: with an ENV of its own, ENVIRONMENT's list reaches set_tests_properties
-  # as separate words, and whatever follows it is lost.
-  # The ENVIRONMENT list goes to set_tests_properties as one value: its ';' escaped, or every entry past
-  # the first would be read as a property name and dropped (CYCLONEDDS_URI was, before).
-  set(_env "S2D_ASSETS=${S2D_ASSETS_DIR}")
-  foreach(e IN LISTS T_ENV)
-    string(APPEND _env "\\\\\\;${e}")
-  endforeach()
+  # ENV reaches the test through the executable itself (test_env.cpp sets each NAME=value before main,
+  # unless the caller's environment has it): gtest_discover_tests hands set_tests_properties an
+  # ENVIRONMENT list as separate words, so every entry past the first was read as a property name and
+  # dropped (CYCLONEDDS_URI was). A generated file per test, so no other source's flags change.
+  list(JOIN T_ENV "|" _env)
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${name}_env.cpp
+       CONTENT "extern const char* const kS2dTestEnv;\nconst char* const kS2dTestEnv = R\"s2d(${_env})s2d\";\n")
+  target_sources(${name} PRIVATE ${S2D_TESTS_DIR}/test_env.cpp ${CMAKE_CURRENT_BINARY_DIR}/${name}_env.cpp)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
-    PROPERTIES TIMEOUT ${T_TIMEOUT} ${serial} ${T_PROPERTIES} ENVIRONMENT "${_env}")
+    PROPERTIES TIMEOUT ${T_TIMEOUT} ${serial} ${T_PROPERTIES} ENVIRONMENT "S2D_ASSETS=${S2D_ASSETS_DIR}")
 endfunction()
 
 file(GLOB _suites LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)

@@ -32,14 +32,14 @@ TEST(LiveSource, PublishesEveryRowOnTrialTimeWhileAnotherThreadReads) {
   });
   std::size_t seen = 0;
   while (seen < kRows) {  // every published row is whole: time and value agree
-    const auto t = src.data().telemetry.time();
-    const auto p = src.data().telemetry.real("imu_pitch_deg");
-    ASSERT_EQ(t.size(), p.size());
-    for (std::size_t i = seen; i < t.size(); ++i) {
-      ASSERT_DOUBLE_EQ(t[i], 100.0 + static_cast<double>(i) * 0.002);
-      ASSERT_EQ(p[i], static_cast<float>(i % 50));
+    const std::size_t n = src.data().telemetry.ready();  // the rows published, read once
+    const auto t = src.data().telemetry.time().first(n);
+    const auto p = src.data().telemetry.real("imu_pitch_deg").first(n);
+    for (std::size_t i = seen; i < n; ++i) {
+      EXPECT_DOUBLE_EQ(t[i], 100.0 + static_cast<double>(i) * 0.002);
+      EXPECT_EQ(p[i], static_cast<float>(i % 50));
     }
-    seen = t.size();
+    seen = n;
   }
   writer.join();
   EXPECT_TRUE(src.live());
