@@ -186,9 +186,9 @@ void draw_live_bar(AppState& s, Actions& act, float width) {
 }
 
 void handle_live_keys(AppState& s, Actions& act) {
-  // Escape latches the e-stop whatever has focus, even a text field being edited (ImGui's own use of
-  // Escape, leaving the edit, is harmless alongside); no typing ever needs it.
-  if (s.live.link && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false))
+  // The window takes Escape from GLFW's key callback (window_mode.cpp), so no tap is lost between
+  // frames; this path serves a frame driven without that loop (ImGui's key state alone).
+  if (s.live.link && !s.live.estop_key_from_window && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false))
     act.push_back([](AppState& st) { estop(st); });
 }
 

@@ -41,6 +41,7 @@ struct LiveState {
   std::string last_answer;                  // the agent's last answer to this console
   std::size_t events_seen = 0;              // events of the trial client already handled
   std::vector<std::int64_t> finished_trials;  // live trials closed in the store, in order
+  bool estop_key_from_window = false;       // the window's key callback sends the e-stop key
   double stale_after_s = 2.0;               // an agent without status this long is greyed, s
 };
 

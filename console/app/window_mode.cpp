@@ -6,15 +6,31 @@
 #include <fmt/format.h>
 #include <imgui.h>
 
+#include <atomic>
 #include <chrono>
 #include <iostream>
 #include <thread>
 
 #include "console/app/actions.hpp"
 #include "console/app/gl_render.hpp"
+#include "console/app/live_actions.hpp"
 #include "console/app/run_modes.hpp"
 
 namespace s2d::console {
+namespace {
+
+// The e-stop key is taken from GLFW's key callback, not from ImGui's key state: ImGui 1.86 reads keys
+// as down/up per frame, so a press and release inside one frame (a quick tap, or xdotool's) would be
+// lost. ImGui's own callback is chained after this one, so text fields still see Escape.
+std::atomic<int> g_estop_presses{0};
+GLFWkeyfun g_previous_key_callback = nullptr;
+
+void on_key(GLFWwindow* w, int key, int scancode, int action, int mods) {
+  if (key == GLFW_KEY_ESCAPE && action == GLFW_PRESS) g_estop_presses.fetch_add(1);
+  if (g_previous_key_callback) g_previous_key_callback(w, key, scancode, action, mods);
+}
+
+}  // namespace
 
 int run_window(AppState& s, const ConsoleOptions& o, std::optional<ScriptRunner> script) {
   if (!glfwInit())
@@ -34,6 +50,8 @@ int run_window(AppState& s, const ConsoleOptions& o, std::optional<ScriptRunner>
   ImGui::GetIO().IniFilename = nullptr;
   apply_console_style();
   ImGui_ImplGlfw_InitForOpenGL(win, true);
+  g_previous_key_callback = glfwSetKeyCallback(win, on_key);  // ImGui's, called from ours
+  s.live.estop_key_from_window = true;
   ImGui_ImplOpenGL3_Init("#version 330 core");
   {
     RoiTexture roi;
@@ -45,6 +63,14 @@ int run_window(AppState& s, const ConsoleOptions& o, std::optional<ScriptRunner>
     std::string shot_path;
     while (!glfwWindowShouldClose(win) && !s.quit) {
       glfwPollEvents();
+      if (g_estop_presses.exchange(0) > 0 && on_domain(s)) {
+        try {
+          estop(s);
+        } catch (const std::exception& e) {
+          s.status = e.what();
+          s.status_error = true;
+        }
+      }
       if (script) {
         const double now = std::chrono::duration<double>(Clock::now() - t0).count();
         script->run_due(s, now, [&](const std::string& path) {
