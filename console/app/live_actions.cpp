@@ -200,6 +200,16 @@ void wait_agent(AppState& s, double timeout_s) {
   const auto ms = std::chrono::milliseconds(static_cast<std::int64_t>(timeout_s * 1000));
   if (!l.client().wait_status(ms) || !l.client().wait_for_agent(ms))
     throw ConfigError(fmt::format("wait-agent: no agent on domain {} within {} s", l.domain(), timeout_s));
+  // An agent starts a trial only on a fresh robot state stream: wait for its status to show one.
+  const auto until = std::chrono::steady_clock::now() + ms;
+  while (true) {
+    const auto st = l.client().latest_status();
+    if (st && st->lowstate_age_s >= 0 && st->lowstate_age_s < 0.5) break;
+    if (std::chrono::steady_clock::now() > until)
+      throw ConfigError(fmt::format("wait-agent: the agent on domain {} has no fresh robot state within {} s", l.domain(),
+                                    timeout_s));
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
   on_frame(s);
 }
 
@@ -211,7 +221,8 @@ void wait_live(AppState& s, double t_s, double timeout_s) {
     const bool pending = s.live.start_seq.has_value();
     if (!pending && s.source && (!s.source->live() || s.source->data().t_last() >= t_s)) return;
     if (!pending && !s.live.launched_uid && !(s.source && s.source->live()))
-      throw ConfigError("wait-live: no live trial is running");
+      throw ConfigError(fmt::format("wait-live: no live trial is running{}",
+                                    s.live.refusal.empty() ? "" : " (" + s.live.refusal + ")"));
     if (std::chrono::steady_clock::now() > until)
       throw ConfigError(fmt::format("wait-live: the live trial did not reach {} s within {} s", t_s, timeout_s));
     std::this_thread::sleep_for(std::chrono::milliseconds(20));

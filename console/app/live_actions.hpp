@@ -38,7 +38,7 @@ void stall(AppState& s, int ms);
 // Blocks until the live trial on screen reaches trial time t_s (or ends); ConfigError after
 // timeout_s or when no live trial is shown (scripts: `wait-live t=S`).
 void wait_live(AppState& s, double t_s, double timeout_s);
-// Blocks until an agent's status has arrived and it reads this console's commands (scripts:
+// Blocks until an agent's status shows a fresh robot state and it reads this console's commands (scripts:
 // `wait-agent`); ConfigError after timeout_s.
 void wait_agent(AppState& s, double timeout_s);
 // Blocks until no trial launched or shown by this console is running and the last one is in the
