@@ -46,7 +46,7 @@ else
   echo "no display: a scripted headless session (assets/actions/run-main-*.actions)"
   rm -f "$out"/*.png
   for cadence in settle continuous; do
-    if [[ "$cadence" != settle ]]; then stop_sim; start_sim; fi
+    if [[ "$cadence" != settle ]]; then stop_sim; start_sim; sleep 2; fi
     (cd "$out" && "$bin/s2d-console" --db "$store" --domain "$domain" --headless --size 1600x900 \
         --layout-dir "$here/assets/layouts" --actions "$here/assets/actions/run-main-$cadence.actions")
   done

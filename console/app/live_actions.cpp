@@ -10,6 +10,7 @@
 #include "console/dds/trial_request.hpp"
 #include "db/store/trial_store.hpp"
 #include "shared/core/error.hpp"
+#include "shared/dds/dds.hpp"
 
 namespace s2d::console {
 namespace {
@@ -200,11 +201,13 @@ void wait_agent(AppState& s, double timeout_s) {
   const auto ms = std::chrono::milliseconds(static_cast<std::int64_t>(timeout_s * 1000));
   if (!l.client().wait_status(ms) || !l.client().wait_for_agent(ms))
     throw ConfigError(fmt::format("wait-agent: no agent on domain {} within {} s", l.domain(), timeout_s));
-  // An agent starts a trial only on a fresh robot state stream: wait for its status to show one.
+  // An agent starts a trial only on a fresh robot state stream: wait for a status sent after this call
+  // began (an older one may predate a robot that went away) that shows one.
   const auto until = std::chrono::steady_clock::now() + ms;
+  const std::int64_t since_ns = dds::wall_clock_ns();
   while (true) {
     const auto st = l.client().latest_status();
-    if (st && st->lowstate_age_s >= 0 && st->lowstate_age_s < 0.5) break;
+    if (st && st->stamp_ns > since_ns && st->lowstate_age_s >= 0 && st->lowstate_age_s < 0.5) break;
     if (std::chrono::steady_clock::now() > until)
       throw ConfigError(fmt::format("wait-agent: the agent on domain {} has no fresh robot state within {} s", l.domain(),
                                     timeout_s));
