@@ -3,8 +3,8 @@
 # DDS, stair course), s2d-agent --robot go2 and s2d-console --domain N on one machine (loopback).
 # With a DISPLAY the console's window opens (launch trials from it; close it to end). Without one it
 # runs a short scripted session headless (assets/actions/run-main-*.actions: a climb-settle and a
-# continuous stair trial at 15 Hz; s2d-sim is started afresh for each, since a robot on DDS stays
-# where its last trial left it), records both into the store and writes screenshots, then prints
+# continuous stair trial at 15 Hz; s2d-sim and the agent are started afresh for each, since a robot
+# on DDS stays where its last trial left it), records both into the store and writes screenshots, then prints
 # where they are. Every process it starts is stopped when it ends.
 #   S2D_DOMAIN (default 77), S2D_OUT (default build/run-main), S2D_HEADLESS=1 forces headless.
 set -euo pipefail
@@ -26,17 +26,20 @@ cleanup() {
 }
 trap cleanup EXIT INT TERM
 
-sim_pid=""
-start_sim() {
+robot_pids=()
+start_robot() {  # the simulated Go2 and the agent driving it
   "$bin/s2d-sim" --domain "$domain" --course stair --seed 3 >>"$out/s2d-sim.log" 2>&1 &
-  sim_pid=$!
-  pids+=("$sim_pid")
+  robot_pids=($!)
+  "$bin/s2d-agent" --robot go2 --domain "$domain" --agent-id run-main-agent >>"$out/s2d-agent.log" 2>&1 &
+  robot_pids+=($!)
+  pids+=("${robot_pids[@]}")
 }
-stop_sim() { kill "$sim_pid" 2>/dev/null || true; wait "$sim_pid" 2>/dev/null || true; }
+stop_robot() {
+  for p in "${robot_pids[@]}"; do kill "$p" 2>/dev/null || true; done
+  for p in "${robot_pids[@]}"; do wait "$p" 2>/dev/null || true; done
+}
 
-start_sim
-"$bin/s2d-agent" --robot go2 --domain "$domain" --agent-id run-main-agent >"$out/s2d-agent.log" 2>&1 &
-pids+=($!)
+start_robot
 echo "s2d-sim and s2d-agent --robot go2 on DDS domain $domain (logs in $out)"
 
 if [[ -n "${DISPLAY:-}" && "${S2D_HEADLESS:-0}" != 1 ]]; then
@@ -46,7 +49,7 @@ else
   echo "no display: a scripted headless session (assets/actions/run-main-*.actions)"
   rm -f "$out"/*.png
   for cadence in settle continuous; do
-    if [[ "$cadence" != settle ]]; then stop_sim; start_sim; sleep 2; fi
+    if [[ "$cadence" != settle ]]; then stop_robot; start_robot; fi
     (cd "$out" && "$bin/s2d-console" --db "$store" --domain "$domain" --headless --size 1600x900 \
         --layout-dir "$here/assets/layouts" --actions "$here/assets/actions/run-main-$cadence.actions")
   done
