@@ -1,7 +1,7 @@
 // The console's one application state. Each frame the UI is drawn from it; every user action is a
 // function in actions.hpp that changes it, so a click, a key, a test and a script line do the same.
-// Kept free of ImGui and GL. The live part (DDS agents, launcher, e-stop) adds its own fields here
-// and a LiveSource beside the RecordedSource.
+// Kept free of ImGui and GL. The live part (DDS agents, launcher, e-stop) is `live` (live_state.hpp);
+// a live trial's source is a LiveSource beside the RecordedSource.
 #pragma once
 #include <cstdint>
 #include <map>

@@ -1,5 +1,5 @@
 // Where the plotted trial comes from. RecordedSource reads a finished (or interrupted) trial from
-// the store on a loader thread; the live part adds a LiveSource fed by the DDS recorder with the
+// the store on a loader thread; LiveSource (live_source.hpp) is fed by the DDS recorder with the
 // same TrialData, so the panels do not care which one they draw.
 #pragma once
 #include <atomic>
