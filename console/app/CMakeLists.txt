@@ -12,10 +12,11 @@ add_library(s2d_console_app STATIC
   video_actions.cpp video_panel.cpp
   label_actions.cpp agreement_actions.cpp label_script.cpp label_panels.cpp
   gl_render.cpp headless_mode.cpp window_mode.cpp bench_mode.cpp
-  blind_order.cpp blind_actions.cpp blind_frame.cpp blind_script.cpp blind_mode.cpp)
+  blind_order.cpp blind_actions.cpp blind_frame.cpp blind_script.cpp blind_mode.cpp
+  live_link.cpp live_actions.cpp live_panel.cpp bench_live.cpp)
 target_include_directories(s2d_console_app PUBLIC ${S2D_ROOT})
 target_link_libraries(s2d_console_app
-  PUBLIC s2d_console_model s2d_plot s2d_db s2d_shared s2d_figures s2d_report
+  PUBLIC s2d_console_model s2d_console_dds s2d_plot s2d_db s2d_shared s2d_figures s2d_report
   PRIVATE PkgConfig::IMGUI PkgConfig::GLFW OpenGL::OpenGL OpenGL::EGL ${CMAKE_DL_LIBS}
           opencv_imgcodecs opencv_imgproc CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 

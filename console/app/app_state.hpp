@@ -1,7 +1,7 @@
 // The console's one application state. Each frame the UI is drawn from it; every user action is a
 // function in actions.hpp that changes it, so a click, a key, a test and a script line do the same.
-// Kept free of ImGui and GL. The live part (DDS agents, launcher, e-stop) adds its own fields here
-// and a LiveSource beside the RecordedSource.
+// Kept free of ImGui and GL. The live part (DDS agents, launcher, e-stop) is `live` (live_state.hpp);
+// a live trial's source is a LiveSource beside the RecordedSource.
 #pragma once
 #include <cstdint>
 #include <map>
@@ -13,6 +13,7 @@
 #include "console/app/label_state.hpp"
 #include "console/app/layout.hpp"
 #include "console/app/study_state.hpp"
+#include "console/app/live_state.hpp"
 #include "console/model/overlay.hpp"
 #include "console/model/trial_index.hpp"
 #include "console/model/trial_source.hpp"
@@ -74,6 +75,7 @@ struct AppState {
   LabelState labelling;            // outcome prompt, annotations, agreement (label_actions.hpp)
 
   std::optional<TrialVideo> video;  // the video panel's trial video (video_actions.hpp)
+  LiveState live;                  // the agents' domain, the launcher, e-stop (live_actions.hpp)
 
   std::string status;  // the last action's message (errors in red)
   bool status_error = false;

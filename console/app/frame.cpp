@@ -8,6 +8,7 @@
 #include "console/app/actions.hpp"
 #include "console/app/export_actions.hpp"
 #include "db/store/wall_clock.hpp"
+#include "console/app/live_panel.hpp"
 #include "console/app/panels.hpp"
 #include "shared/core/error.hpp"
 
@@ -92,7 +93,10 @@ void draw_status(AppState& s) {
   if (s.source) {
     const TrialData& d = s.source->data();
     left = fmt::format("trial {}  {}  ", d.info.id, d.info.kind);
-    if (!s.source->complete())
+    if (s.source->live())
+      left += fmt::format("LIVE {} telemetry, {} truth, {} events, {} frames, t {:.2f} s  ", d.telemetry.ready(),
+                          d.truth.ready(), d.events.size(), d.frame_t_s.size(), d.t_last());
+    else if (!s.source->complete())
       left += fmt::format("loading {}/{} telemetry rows  ", d.telemetry.ready(), d.telemetry.capacity());
     else
       left += fmt::format("{} telemetry, {} truth, {} events, {} frames  ", d.telemetry.ready(), d.truth.ready(),
@@ -148,10 +152,12 @@ void draw_frame(AppState& s, const UiServices& services) {
   Actions actions;
   {
     draw_menu(s, actions);
+    handle_live_keys(s, actions);
     if (s.labelling.outcome_prompt || s.labelling.annotation_form)
-      handle_label_keys(s, actions);  // 1-9 and Esc answer the prompt; the view's keys wait
+      handle_label_keys(s, actions);  // 1-9, 0 (Esc off a domain) answer the prompt; the view's keys wait
     else
       handle_keys(actions), handle_label_keys(s, actions);
+    draw_live_bar(s, actions, ImGui::GetContentRegionAvail().x);
     const float status_h = ImGui::GetTextLineHeightWithSpacing() + 2;
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float body_h = avail.y - status_h;

@@ -56,15 +56,18 @@ void draw_label_menu(AppState& s, Actions& act) {
 }
 
 void handle_label_keys(const AppState& s, Actions& act) {
-  const int esc = ImGui::GetKeyIndex(ImGuiKey_Escape);
+  // On a domain Escape is the e-stop and nothing else (live_panel.hpp): a prompt that also took it
+  // would make stopping the robot and skipping a label the same key.
+  const bool esc_free = !s.live.link;
+  const bool esc = esc_free && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false);
   if (s.labelling.outcome_prompt) {
     for (int k = 1; k <= 9; ++k)
       if (ImGui::IsKeyPressed('0' + k, false)) act.push_back([k](AppState& st) { choose_outcome_key(st, k); });
-    if (ImGui::IsKeyPressed(esc, false)) act.push_back([](AppState& st) { skip_outcome(st); });
+    if (esc || ImGui::IsKeyPressed('0', false)) act.push_back([](AppState& st) { skip_outcome(st); });
     return;
   }
   if (s.labelling.annotation_form) {
-    if (ImGui::IsKeyPressed(esc, false)) act.push_back([](AppState& st) { cancel_annotation(st); });
+    if (esc) act.push_back([](AppState& st) { cancel_annotation(st); });
     return;
   }
   if (ImGui::GetIO().WantTextInput) return;
@@ -95,7 +98,7 @@ void draw_prompt(const OutcomePrompt& p, const std::string& op, Actions& act) {
       act.push_back([o = p.outcomes[i]](AppState& st) { choose_outcome(st, o); });
   }
   ImGui::Separator();
-  if (ImGui::Button("Skip (Esc): leave it unlabelled", ImVec2(-1, 0)))
+  if (ImGui::Button("Skip (0): leave it unlabelled", ImVec2(-1, 0)))
     act.push_back([](AppState& st) { skip_outcome(st); });
   ImGui::End();
 }

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "console/app/actions.hpp"
+#include "console/app/live_actions.hpp"
 #include "console/app/run_modes.hpp"
 #include "shared/core/error.hpp"
 
@@ -21,10 +22,12 @@ int main(int argc, char** argv) {
   try {
     if (o->bench) return run_bench(*o);
     if (o->blind) return run_blind(*o);
+    if (o->bench_live) return run_bench_live(*o);
     std::optional<ScriptRunner> script;
     if (!o->actions.empty()) script.emplace(load_script(o->actions));
     AppState s = open_app(o->db, o->layout_dir);
     s.labelling.operator_name = o->operator_name;
+    if (o->domain) join_domain(s, *o->domain, o->iface, o->console_id);
     if (o->trial) select_trial(s, *o->trial);
     if (!o->layout.empty()) {
       try {

@@ -31,7 +31,7 @@ void draw_panel(PanelContext& c, const PanelSpec& p, float width, float height);
 void draw_browser(AppState& s, Actions& actions, float width, float height);
 
 // label_panels.cpp: annotations as bands, the outcome prompt and the annotation form (over the
-// frame), the Trial menu's labelling items, the keys 1-9 / Esc / N, the agreement panel.
+// frame), the Trial menu's labelling items, the keys 1-9 / 0 / Esc (off a domain) / N, the agreement panel.
 plot::Color annotation_color(const std::string& kind);
 std::vector<plot::BandMark> annotation_bands(const AppState& s);
 void draw_label_menu(AppState& s, Actions& actions);

@@ -14,5 +14,6 @@ int run_headless(AppState& s, const ConsoleOptions& o, std::optional<ScriptRunne
 int run_bench(const ConsoleOptions& o);
 // --blind: the blind coder's console (blind_state.hpp), window or headless.
 int run_blind(const ConsoleOptions& o);
+int run_bench_live(const ConsoleOptions& o);  // bench_live.cpp
 
 }  // namespace s2d::console
