@@ -109,7 +109,8 @@ std::optional<ConsoleOptions> parse_options(int argc, char** argv) {
   if (o.blind) {
     if (!app.count("--coder")) throw std::invalid_argument("--blind: needs --coder NAME (your labels are saved under it)");
     // These would open a chosen trial or its traces: a blind coder sees trials only in their own order.
-    for (const char* opt : {"--trial", "--at", "--layout"})
+    // The live console shows conditions and traces; a blind coder codes recorded trials only.
+    for (const char* opt : {"--trial", "--at", "--layout", "--domain", "--operator"})
       if (app.count(opt)) throw std::invalid_argument(fmt::format("{}: not available with --blind", opt));
     if (app.count("--campaign") && o.campaign.empty()) throw std::invalid_argument("--campaign: empty name");
   }
