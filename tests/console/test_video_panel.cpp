@@ -131,7 +131,9 @@ TEST_F(VideoPanel, ATrialWithoutGroundTruthShowsWhyInThePanel) {
   open_video(s);
   ASSERT_TRUE(s.video.has_value());
   EXPECT_FALSE(s.video->source);
-  EXPECT_NE(s.video->error.find("no ground truth"), std::string::npos) << s.video->error;
+  // A hardware trial without ground truth is watched through an attached file: the panel says how.
+  EXPECT_NE(s.video->error.find("no video attached"), std::string::npos) << s.video->error;
+  EXPECT_NE(s.video->error.find("s2d db attach-video"), std::string::npos) << s.video->error;
   play_video(s, true);  // nothing to play: no effect, no throw
   EXPECT_FALSE(s.video->playing);
 }

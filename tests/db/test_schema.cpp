@@ -176,14 +176,15 @@ TEST(Schema, NewerStoreIsRefusedNamingFileAndBothVersions) {
   test::ScratchDir dir;
   const std::string f = dir.file("future.db");
   TrialStore::open(f, TrialStore::Access::create);
-  ASSERT_EQ(test::raw_sql(f, "PRAGMA user_version = 7"), "");
+  const int newer = kSchemaVersion + 1;
+  ASSERT_EQ(test::raw_sql(f, fmt::format("PRAGMA user_version = {}", newer)), "");
   for (auto access : {TrialStore::Access::read_only, TrialStore::Access::read_write}) {
     try {
       TrialStore::open(f, access);
       FAIL() << "a newer schema was opened";
     } catch (const ConfigError& e) {
       EXPECT_THAT(e.what(), HasSubstr(f));
-      EXPECT_THAT(e.what(), HasSubstr("version 7"));
+      EXPECT_THAT(e.what(), HasSubstr(fmt::format("version {}", newer)));
       EXPECT_THAT(e.what(), HasSubstr(fmt::format("version {}", kSchemaVersion)));
       EXPECT_THAT(e.what(), HasSubstr("newer"));
     }
