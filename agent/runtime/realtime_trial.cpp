@@ -10,6 +10,7 @@
 #include "agent/trial/trial_run.hpp"
 #include "agent/robot/clock.hpp"
 #include "agent/robot/pacer.hpp"
+#include "agent/runtime/safety_watch.hpp"
 #include "agent/safety/supervisor.hpp"
 
 namespace s2d::runtime {
@@ -133,6 +134,10 @@ void RealtimeTrial::control_loop() {
   // schedule from now (resync after one period) rather than bunching the next iterations.
   const auto period = duration_cast<robot::SteadyClock::duration>(duration<double>(1.0 / p.loop.rate_hz));
   robot::Pacer pacer(period, period, robot::SteadyClock::now());
+  // The abort rule at the robot stream's pace, not the loop's: it sends StopMove itself the moment a
+  // limit passes; this loop ends the trial with its reason on waking (the pause ends at the trip).
+  SafetyWatch watch(backend_, cfg_.safety, controls_);
+  watch.start();
 
   while (true) {
     const auto now_tp = robot::SteadyClock::now();
@@ -167,8 +172,17 @@ void RealtimeTrial::control_loop() {
     si.stop_requested = controls_.stop.load();
     if (si.stop_requested) si.stop_by = controls_.stop_by;
     si.desired = out.command;
-    const safety::SupervisorOutput so = safety::supervise(cfg_.safety, sup, si);
-    if (so.send) backend_.send(*so.send);
+    safety::SupervisorOutput so;
+    if (const auto trip = watch.tripped()) {  // StopMove is out already
+      sup.holding = true;
+      sup.abort_reason = trip->text;
+      sup.in_force = SportCommand{};
+      so.abort = trip->text;
+      so.abort_cause = trip->cause;
+    } else {
+      so = safety::supervise(cfg_.safety, sup, si);
+      if (so.send) watch.send(*so.send);
+    }
     if (so.note && (notes++ < 5 || notes % 100 == 0))
       run.event({t, EventKind::info, fmt::format("command checked: {} ({} so far)", *so.note, notes)});
 
@@ -189,8 +203,9 @@ void RealtimeTrial::control_loop() {
       break;
     }
     if (run.over(t)) break;
-    pacer.wait();
+    watch.wait_until(pacer.next(robot::SteadyClock::now()));
   }
+  watch.stop();
   backend_.send(SportCommand{});  // the trial is over: the robot holds
   // No camera frame after the trial's end: the summary's camera_frames then counts every ROI sent.
   // (join() finds the camera thread already joined: it joins this loop thread first.)

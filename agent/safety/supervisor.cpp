@@ -11,24 +11,25 @@ bool same(const SportCommand& a, const SportCommand& b) {
   return a.kind == b.kind && a.vx_mps == b.vx_mps && a.vy_mps == b.vy_mps && a.vyaw_rps == b.vyaw_rps;
 }
 
-struct Abort {
-  EventReason cause;
-  std::string text;
-};
+using Abort = AbortDecision;
 
-std::optional<Abort> abort_reason(const SafetyParams& p, const SupervisorInputs& in) {
+}  // namespace
+
+std::optional<AbortDecision> abort_check(const SafetyParams& p, const SupervisorInputs& in) {
   if (in.estop_latched) return Abort{EventReason::estop, "e-stop"};
   if (in.stop_requested) return Abort{EventReason::stopped, fmt::format("stopped by console {}", in.stop_by)};
   const double hb_age = in.now_s - in.heartbeat_rx_s;
   if (in.heartbeat_rx_s < 0 || hb_age > p.heartbeat_timeout_s)
-    return Abort{EventReason::heartbeat_lost, fmt::format("heartbeat lost: the commanding console was silent for {:.0f} ms (limit {:.0f} ms)",
+    return Abort{EventReason::heartbeat_lost, fmt::format("heartbeat lost: the commanding console was silent for {:.1f} ms (limit {:.0f} ms)",
                        hb_age * 1e3, p.heartbeat_timeout_s * 1e3)};
   const double ls_age = in.now_s - in.lowstate_rx_s;
   if (in.lowstate_rx_s < 0 || ls_age > p.lowstate_stale_s)
-    return Abort{EventReason::stale_sensor, fmt::format("stale sensor stream: no rt/lowstate for {:.0f} ms (limit {:.0f} ms)", ls_age * 1e3,
+    return Abort{EventReason::stale_sensor, fmt::format("stale sensor stream: no rt/lowstate for {:.1f} ms (limit {:.0f} ms)", ls_age * 1e3,
                        p.lowstate_stale_s * 1e3)};
   return std::nullopt;
 }
+
+namespace {
 
 void mark_sent(SupervisorState& s, SupervisorOutput& out, const SportCommand& c, double now_s) {
   out.send = c;
@@ -43,7 +44,7 @@ void mark_sent(SupervisorState& s, SupervisorOutput& out, const SportCommand& c,
 SupervisorOutput supervise(const SafetyParams& p, SupervisorState& s, const SupervisorInputs& in) {
   SupervisorOutput out;
   if (!s.holding) {
-    if (auto why = abort_reason(p, in)) {
+    if (auto why = abort_check(p, in)) {
       s.holding = true;
       s.abort_reason = why->text;
       out.abort = why->text;

@@ -47,4 +47,13 @@ struct SupervisorOutput {
 
 SupervisorOutput supervise(const SafetyParams& p, SupervisorState& s, const SupervisorInputs& in);
 
+// Why the trial must end now, if it must: e-stop, stop, lost heartbeat, stale rt/lowstate (in that order).
+// supervise() applies it each iteration; the runtime's safety watch (agent/runtime/safety_watch) applies
+// the same rule at the robot stream's pace, so a slow imposed loop rate does not delay the stop.
+struct AbortDecision {
+  EventReason cause = EventReason::none;
+  std::string text;
+};
+std::optional<AbortDecision> abort_check(const SafetyParams& p, const SupervisorInputs& in);
+
 }  // namespace s2d::safety

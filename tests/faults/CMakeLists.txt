@@ -1,0 +1,10 @@
+# Fault tests: the robot vanishing at every loop rate, the recorder killed, a full disk, the wall clock
+# stepped back. Real processes over Cyclone on loopback, domain ids 191-199 (tests/README.md).
+set(_dds_env "CYCLONEDDS_URI=file://${S2D_ASSETS_DIR}/cyclonedds-loopback.xml")
+
+if(TARGET s2d-agent AND TARGET s2d-sim)
+  s2d_add_test(test_stop_latency SERIAL SOURCES test_stop_latency.cpp
+    LIBS s2d_dds s2d_msg_convert s2d_dds_record_testutil nlohmann_json::nlohmann_json TIMEOUT 60 ENV "${_dds_env}")
+  target_include_directories(test_stop_latency PRIVATE ${S2D_ROOT})
+  add_dependencies(test_stop_latency s2d-agent s2d-sim)
+endif()
