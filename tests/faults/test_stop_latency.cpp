@@ -1,7 +1,8 @@
 // The safety supervisor does not wait for the navigation loop: s2d-sim killed mid-trial (the robot
 // vanishes) at imposed loop rates of 10, 15 and 500 Hz, and each time StopMove goes out as the 100 ms
 // stale limit passes, not up to a loop period later. Measured from the agent's own record: the abort's
-// reason carries the age of the last rt/lowstate when the StopMove was sent. Domain ids 191-193.
+// reason carries the age of the last rt/lowstate when the StopMove was sent. The same for the lease
+// holder's heartbeat at 10 Hz. Domain ids 191-194.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -18,8 +19,10 @@ using namespace std::chrono_literals;
 namespace {
 
 constexpr double kStaleLimitMs = 100.0;
-// The watch looks every 4 ms and wakes just past the limit; allow one look plus the scheduler.
-constexpr double kWatchSlackMs = 5.0;
+// The watch wakes 0.2 ms past the limit (and looks every 4 ms besides); allow for a loaded 2-core host
+// waking it late (one run in ten in a busy hour: 504 ms for the heartbeat). A check once per loop
+// iteration, as before the watch, is up to a period late: 100-200 ms at 10 Hz, 100-167 ms at 15 Hz.
+constexpr double kWatchSlackMs = 10.0;
 
 // Kills s2d-sim one second into a stair trial at `rate_hz`; returns the age (ms) of the last
 // rt/lowstate when the agent sent StopMove, from its abort reason.
@@ -84,4 +87,33 @@ TEST(StopLatency, RobotVanishesAt15Hz) {
 
 TEST(StopLatency, RobotVanishesAt500Hz) {
   expect_stop_within_limit(193, 500.0);
+}
+
+// The console goes silent during a 10 Hz trial: the heartbeat rule fires as its 500 ms pass.
+TEST(StopLatency, HeartbeatLostAt10Hz) {
+  constexpr int kDomain = 194;
+  test::ChildProcess sim({test::bin("s2d-sim"), "--domain", std::to_string(kDomain), "--course", "stair",
+                          "--seed", "1"},
+                         {}, false);
+  test::Child agent({test::bin("s2d-agent"), "--robot", "go2", "--domain", std::to_string(kDomain),
+                     "--lowstate-stale-ms", "1000", "--heartbeat-timeout-ms", "500"});
+  test::TestConsole c(kDomain, "console-faults");
+  ASSERT_TRUE(c.wait_robot_ready(20.0));
+  c.send("start", R"({"kind":"stair","seed":1,"rate_hz":10,"max_duration_s":30})");
+  const auto acc = c.wait_kind("accepted", 10.0);
+  ASSERT_TRUE(acc);
+  ASSERT_TRUE(c.wait_kind("started", 5.0));
+  std::this_thread::sleep_for(1s);
+  ASSERT_FALSE(c.wait_end(acc->trial_uid, 0.0));
+  c.set_heartbeat(false);
+  const auto end = c.wait_end(acc->trial_uid, 5.0);
+  ASSERT_TRUE(end);
+  EXPECT_EQ(end->event.kind, EventKind::aborted);
+  std::smatch m;
+  const std::string& why = end->event.detail;
+  ASSERT_TRUE(std::regex_search(why, m, std::regex("silent for ([0-9.]+) ms"))) << why;
+  const double age_ms = std::stod(m[1]);
+  std::cout << "rate 10 Hz: StopMove " << age_ms << " ms after the last heartbeat (" << why << ")\n";
+  EXPECT_GT(age_ms, 500.0);
+  EXPECT_LE(age_ms, 500.0 + kWatchSlackMs);
 }
