@@ -8,3 +8,11 @@ if(TARGET s2d-agent AND TARGET s2d-sim)
   target_include_directories(test_stop_latency PRIVATE ${S2D_ROOT})
   add_dependencies(test_stop_latency s2d-agent s2d-sim)
 endif()
+
+if(TARGET s2d)
+  s2d_add_test(test_recorder_kill SERIAL SOURCES test_recorder_kill.cpp
+    LIBS s2d_dds s2d_db s2d_dds_record_testutil TIMEOUT 120 ENV "${_dds_env}")
+  target_include_directories(test_recorder_kill PRIVATE ${S2D_ROOT})
+  target_compile_definitions(test_recorder_kill PRIVATE S2D_TEST_PUBLISHER="$<TARGET_FILE:dds_test_publisher>")
+  add_dependencies(test_recorder_kill s2d dds_test_publisher)
+endif()
