@@ -477,6 +477,10 @@ void DdsRecorder::Impl::finish_closing(const std::vector<std::uint64_t>& uids, L
       t->info.rejected = p.rejected;
     } else {
       st.last_error = fmt::format("trial {}: closing: {}", uid, error);
+      const db::RecorderProgress last = t->store->progress();  // what its last good commit holds
+      t->info.committed = last.committed;
+      t->info.dropped = last.dropped;
+      t->info.rejected = last.rejected;
     }
     t->info.status = status;
     t->info.note = note;

@@ -160,6 +160,11 @@ std::optional<CloseReason> close_reason(const TrialTrack& t, SteadyTime now, boo
     if (now >= *t.close_at) return CloseReason{t.close_status, t.close_note};
     return std::nullopt;
   }
+  // The store stopped taking this trial's rows (e.g. the disk is full): close it now with what is in
+  // the file, rather than go on handing it rows that can only be dropped.
+  if (t.store)
+    if (const std::string failure = t.store->progress().failure; !failure.empty())
+      return CloseReason{db::TrialStatus::interrupted, "interrupted: the store stopped taking rows: " + failure};
   const double quiet_s = std::chrono::duration<double>(now - t.last_heard).count();
   if (quiet_s > t.silence_s)
     return CloseReason{

@@ -210,18 +210,28 @@ void Recorder::State::run(std::promise<std::int64_t>& started) {
     failed = true;
     std::lock_guard lock(queues.m);
     error = e.what();
+    progress.failure = error;
     queues.closed = true;
     queues.writer_failed = true;
   }
   if (failed) {
-    // Best effort: the file may be full or gone; what was committed stays committed.
+    // Best effort: the file may be full or gone; what was committed stays committed. The recording
+    // ended before the trial did: interrupted. On a full disk the failed transaction's pages are free
+    // again and this one-row update fits where the trial's column chunks (their own transaction,
+    // after it) may not: a trial without chunks reads from its rows. If even the update fails, the
+    // trial stays 'running' and the next writer to open the file once this process is gone marks it.
+    std::string why;
+    {
+      std::lock_guard lock(queues.m);
+      why = error;
+    }
     try {
-      std::string why;
-      {
-        std::lock_guard lock(queues.m);
-        why = error;
-      }
-      rows::end_trial(c, trial_id, TrialStatus::aborted, "recorder failed: " + why, now_utc_ns());
+      sql::Transaction tx(c);
+      rows::end_trial(c, trial_id, TrialStatus::interrupted, "interrupted: recorder failed: " + why, std::nullopt);
+      tx.commit();
+      sql::Transaction chunk_tx(c);
+      chunks::write_trial_chunks(c, trial_id);
+      chunk_tx.commit();
     } catch (const std::exception&) {
     }
   }

@@ -6,7 +6,10 @@
 // is full the new row is dropped and counted, never blocking the control loop. Row, drop and reject counters
 // are written with the trial in every commit, so they survive a crash along with the rows. If the process
 // dies, at most the rows of the last commit window are lost; the trial stays 'running' in the file until a
-// TrialStore opens it for writing and marks it 'interrupted'.
+// TrialStore opens it for writing and marks it 'interrupted'. If the store refuses a commit (the disk is
+// full, the file gone), the writer stops: every row of the earlier commits stays, the trial is marked
+// 'interrupted' with the failure where the file still takes that one-row update (else it stays
+// 'running', as after a crash), progress().failure says why, and record() returns false from then on.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -26,6 +29,7 @@ struct RecorderProgress {
   StreamCounts rejected;      // rows the store refused (duplicate or NaN trial time), per stream
   std::int64_t commits = 0;   // transactions committed
   double writer_cpu_s = 0.0;  // CPU time the writer thread has used, s (CLOCK_THREAD_CPUTIME_ID)
+  std::string failure;        // why the writer stopped early ("" while it writes): e.g. the disk is full
 };
 
 struct RecorderOptions {

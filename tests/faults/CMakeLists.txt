@@ -16,3 +16,9 @@ if(TARGET s2d)
   target_compile_definitions(test_recorder_kill PRIVATE S2D_TEST_PUBLISHER="$<TARGET_FILE:dds_test_publisher>")
   add_dependencies(test_recorder_kill s2d dds_test_publisher)
 endif()
+
+# Mounts a 2 MiB tmpfs (root only; skips otherwise, with the reason).
+s2d_add_test(test_disk_full SOURCES test_disk_full.cpp
+  LIBS s2d_db s2d_dds_record_testutil TIMEOUT 90 ENV "${_dds_env}")
+target_compile_definitions(test_disk_full PRIVATE S2D_TEST_PUBLISHER="$<TARGET_FILE:dds_test_publisher>")
+add_dependencies(test_disk_full dds_test_publisher s2d)
