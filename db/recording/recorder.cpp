@@ -70,6 +70,14 @@ struct Recorder::State {
   RecorderQueues queues;
   std::thread writer;
   std::int64_t trial_id = 0;
+  // The trial's end time is its start time plus the steady time since: a wall clock stepped during the
+  // trial (NTP, an operator) changes neither its length nor puts its end before its start.
+  std::int64_t start_utc_ns = 0;
+  std::chrono::steady_clock::time_point start_steady;
+  std::int64_t end_utc_ns() const {
+    return start_utc_ns +
+           std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start_steady).count();
+  }
 
   // Set by finish(), read by the writer after `stop`.
   TrialStatus end_status = TrialStatus::finished;
@@ -110,7 +118,7 @@ void Recorder::State::write_batch(const sql::Connection& c, WriterStatements& st
     if (last && final_commit) chunks::write_trial_chunks(c, trial_id);
     if (last && final_commit)
       rows::end_trial(c, trial_id, end_status, end_note,
-                      end_status == TrialStatus::interrupted ? std::optional<std::int64_t>() : now_utc_ns());
+                      end_status == TrialStatus::interrupted ? std::optional<std::int64_t>() : end_utc_ns());
     st.commit.run();
     open = false;
     ++next.commits;
@@ -166,7 +174,9 @@ void Recorder::State::run(std::promise<std::int64_t>& started) {
     const sql::Connection& c = store->impl().conn;
     const WriterIdentity me = current_writer();
     sql::Transaction tx(c);
-    trial_id = rows::insert_trial(c, spec, now_utc_ns(), &me);
+    start_utc_ns = now_utc_ns();
+    start_steady = std::chrono::steady_clock::now();
+    trial_id = rows::insert_trial(c, spec, start_utc_ns, &me);
     tx.commit();
   } catch (...) {
     started.set_exception(std::current_exception());

@@ -22,3 +22,15 @@ s2d_add_test(test_disk_full SOURCES test_disk_full.cpp
   LIBS s2d_db s2d_dds_record_testutil TIMEOUT 90 ENV "${_dds_env}")
 target_compile_definitions(test_disk_full PRIVATE S2D_TEST_PUBLISHER="$<TARGET_FILE:dds_test_publisher>")
 add_dependencies(test_disk_full dds_test_publisher s2d)
+
+# The wall clock stepped for the processes under test only (clock_step_shim.c says why).
+add_library(s2d_clock_step_shim SHARED clock_step_shim.c)
+target_link_libraries(s2d_clock_step_shim PRIVATE dl)
+if(TARGET s2d-agent AND TARGET s2d-sim)
+  s2d_add_test(test_clock_step SERIAL SOURCES test_clock_step.cpp
+    LIBS s2d_dds s2d_msg_convert s2d_db s2d_dds_record_testutil nlohmann_json::nlohmann_json TIMEOUT 90
+    ENV "${_dds_env}")
+  target_include_directories(test_clock_step PRIVATE ${S2D_ROOT})
+  target_compile_definitions(test_clock_step PRIVATE S2D_CLOCK_STEP_SHIM="$<TARGET_FILE:s2d_clock_step_shim>")
+  add_dependencies(test_clock_step s2d-agent s2d-sim s2d s2d_clock_step_shim)
+endif()
