@@ -55,7 +55,9 @@ struct DdsRecorderOptions {
   double hold_s = 2.0;
   std::size_t max_held_per_trial = 1200;
   std::size_t max_held_bytes = 16u << 20;
-  db::RecorderOptions recorder;  // per-trial store recorder (commit window, queues)
+  // Per-trial store recorder (commit window, queues). Commits every 50 ms: a recorder killed mid-trial
+  // loses what queued since the last commit plus what was in flight, which stays within 100 ms of samples.
+  db::RecorderOptions recorder{.commit_interval_s = 0.05};
   // Called on the recording thread when a trial closes (for progress displays and `s2d record`), with
   // no lock held: it may call stats() and trials(), never stop().
   std::function<void(const TrialRecording&)> on_trial_closed;

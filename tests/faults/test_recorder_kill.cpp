@@ -170,7 +170,7 @@ TEST(RecorderKill, EveryStoreSurvivesSigkillAndTheLossIsMeasured) {
             << " killed before the trial row was committed; loss per kill mean " << mean << " ms, median " << p50
             << " ms, max " << max << " ms of 200 Hz telemetry\n";
   EXPECT_EQ(failed_checks, 0);
-  // The recorder commits every 100 ms: a kill loses what queued since the last commit plus what was in
-  // flight, one commit window and its write.
-  EXPECT_LE(max, 150.0);
+  // The DDS recorder commits every 50 ms: a kill loses what queued since the last commit plus what was
+  // in flight, one window and its write; the goal is at most 100 ms of samples.
+  EXPECT_LE(max, 100.0);
 }
