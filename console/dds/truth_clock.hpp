@@ -2,7 +2,11 @@
 // stamp_ns; telemetry carries both the agent's stamp_ns and the trial time t_s of the iteration. Each
 // telemetry pair bounds the offset trial_time - wall_time from below (publishing happens after the
 // iteration), so the best estimate is the largest such offset among the pairs of the last second
-// (a window, so slow drift between the two clocks is followed).
+// (a window, so slow drift between the two clocks is followed). A pair whose offset differs from the
+// estimate by more than kStepS is a step of the wall clocks (NTP, an operator, `date -s`): the window
+// restarts from it, and the offset before the step is kept, so a truth sample stamped before the step
+// that arrives after it maps through the offset of its own side (the one that puts it nearer the latest
+// iteration: truth is published within a fraction of a second of its stamp).
 #pragma once
 #include <cstdint>
 #include <deque>
@@ -24,8 +28,11 @@ class TruthClock {
     double offset_s;        // t_s - (stamp_ns - ref_ns_) * 1e-9
   };
   static constexpr double kWindowS = 1.0;
+  static constexpr double kStepS = 0.25;  // publish latency never moves the offset this far
   std::int64_t ref_ns_ = 0;  // first stamp, so offsets stay small and exact in a double
   std::deque<Pair> window_;  // decreasing offset_s; the front is the best estimate
+  std::optional<double> before_step_offset_s_;  // the estimate before the last wall-clock step
+  double latest_t_s_ = 0.0;                     // trial time of the latest iteration
 };
 
 }  // namespace s2d::console

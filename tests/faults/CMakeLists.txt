@@ -34,3 +34,6 @@ if(TARGET s2d-agent AND TARGET s2d-sim)
   target_compile_definitions(test_clock_step PRIVATE S2D_CLOCK_STEP_SHIM="$<TARGET_FILE:s2d_clock_step_shim>")
   add_dependencies(test_clock_step s2d-agent s2d-sim s2d s2d_clock_step_shim)
 endif()
+
+# The truth clock across a wall-clock step, without DDS.
+s2d_add_test(test_truth_clock_step SOURCES test_truth_clock_step.cpp LIBS s2d_console_dds)
