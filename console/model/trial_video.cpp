@@ -12,9 +12,12 @@ namespace s2d::console {
 std::unique_ptr<VideoSource> open_trial_video(const std::string& db_path, std::int64_t trial_id) {
   std::optional<db::VideoAttachment> file;
   db::TrialOrigin origin = db::TrialOrigin::hardware;
+  std::int64_t truth_rows = 0;
   {
     auto store = db::TrialStore::open(db_path, db::TrialStore::Access::read_only);
-    origin = store.trial(trial_id).origin;
+    const auto info = store.trial(trial_id);
+    origin = info.origin;
+    truth_rows = info.rows.truth;
     file = store.current_video(trial_id);
   }
   if (file) {
@@ -24,7 +27,9 @@ std::unique_ptr<VideoSource> open_trial_video(const std::string& db_path, std::i
       throw ConfigError(fmt::format("{}: trial {}: attached video: {}", db_path, trial_id, e.what()));
     }
   }
-  if (origin == db::TrialOrigin::simulation) return open_rendered_video(db_path, trial_id);
+  // A trial recorded over DDS from `s2d-sim` carries the simulator's ground truth whatever origin its
+  // recorder gave it: whatever has truth can be rendered.
+  if (origin == db::TrialOrigin::simulation || truth_rows > 0) return open_rendered_video(db_path, trial_id);
   throw ConfigError(fmt::format("{}: trial {} is a hardware trial with no video attached (`s2d db attach-video "
                                 "--db {} --trial {} FILE --offset S`)",
                                 db_path, trial_id, db_path, trial_id));

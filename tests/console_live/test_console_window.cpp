@@ -99,6 +99,32 @@ TEST(ConsoleWindow, StartEstopClearAndKillAsAnOperatorDoes) {
     EXPECT_GT(trials[0].rows.telemetry, 100);
   }
 
+  // The console asks the operator who launched it for the outcome; key 1 is the kind's first one.
+  // (Held for a few frames: ImGui 1.86 reads key state once a frame and loses a shorter tap.)
+  x("xdotool keydown 1");
+  std::this_thread::sleep_for(250ms);
+  x("xdotool keyup 1");
+  ASSERT_TRUE(test::wait_until(
+      [&] {
+        const auto store = db::TrialStore::open(db, db::TrialStore::Access::read_only);
+        for (const auto& l : store.current_labels(store.trials()[0].id))
+          if (l.source == "operator") return true;
+        return false;
+      },
+      5s))
+      << "key 1 on the outcome prompt recorded no operator label";
+  {
+    const auto store = db::TrialStore::open(db, db::TrialStore::Access::read_only);
+    const auto id1 = store.trials()[0].id;
+    const auto outcomes = store.outcomes(store.trial(id1).kind);
+    for (const auto& l : store.current_labels(id1))
+      if (l.source == "operator") {
+        EXPECT_EQ(l.outcome, outcomes.at(0));
+        EXPECT_EQ(l.revision, 1);
+      }
+  }
+  shot(dir, "window-1-labelled.png");
+
   // 2. Fresh simulator (a robot on DDS stays where its trial left it), Start, Escape.
   robot.reset();  // never two simulators on one domain
   robot = std::make_unique<test::SimAndAgent>(kDomain, 4);
