@@ -81,7 +81,8 @@ void centred_window(const char* title, float w) {
   const ImVec2 d = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(d.x * 0.5f, d.y * 0.4f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
   ImGui::SetNextWindowSize(ImVec2(w, 0));
-  ImGui::SetNextWindowFocus();
+  // Focused when it appears, not every frame: taking the focus each frame would clear the press of any
+  // button behind it, and the E-STOP and Clear buttons must work while a prompt is open.
   ImGui::Begin(title, nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
                                    ImGuiWindowFlags_NoSavedSettings);
 }

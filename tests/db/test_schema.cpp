@@ -190,7 +190,7 @@ TEST(Schema, NewerStoreIsRefusedNamingFileAndBothVersions) {
     }
   }
   sql::Connection c(f, sql::OpenMode::read_only);
-  EXPECT_EQ(sql::query_int(c, "PRAGMA user_version"), 7);  // not "migrated" down
+  EXPECT_EQ(sql::query_int(c, "PRAGMA user_version"), newer);  // not "migrated" down
   EXPECT_FALSE(check_store(f).ok());
 }
 
