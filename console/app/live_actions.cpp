@@ -295,6 +295,7 @@ void on_live_frame(AppState& s) {
 
 void on_live_trial_finished(AppState& s, std::int64_t trial_id, bool launched_here) {
   refresh_trials(s);
+  if (s.video && s.video->trial_id == trial_id) s.video.reset();  // opened while it ran: reopen from the store
   if (s.live.shown_trial == trial_id && s.source) {
     s.fit_pending = true;  // the whole trial, once its indexes are built
   }

@@ -13,6 +13,10 @@ namespace s2d::console {
 void draw_video(PanelContext& c, const PanelSpec& p, float w, float h) {
   ImGui::TextUnformatted(p.title.empty() ? "Video at cursor A" : p.title.c_str());
   AppState& s = c.s;
+  if (s.source && s.source->live()) {  // its ground truth is still arriving: rendered once it is stored
+    ImGui::TextDisabled("the video is rendered from the ground truth once this trial is in the store");
+    return;
+  }
   if (!s.video || !s.selected_trial || s.video->trial_id != *s.selected_trial) {
     c.actions.push_back([](AppState& st) { open_video(st); });
     ImGui::TextDisabled("opening the video...");
