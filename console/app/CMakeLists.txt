@@ -7,7 +7,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 
 add_library(s2d_console_app STATIC
-  actions.cpp export_actions.cpp overlay_actions.cpp layout.cpp script.cpp options.cpp
+  action_lines.cpp actions.cpp export_actions.cpp overlay_actions.cpp layout.cpp script.cpp options.cpp
   study_actions.cpp frame.cpp panels.cpp map_panel.cpp overlay_panel.cpp study_panel.cpp
   video_actions.cpp video_panel.cpp
   label_actions.cpp agreement_actions.cpp label_script.cpp label_panels.cpp

@@ -9,17 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "console/app/action_lines.hpp"
 #include "console/app/blind_state.hpp"
 
 namespace s2d::console {
 
-struct BlindStep {
-  double at_s = 0;
-  std::string verb;
-  std::string word;  // screenshot's file
-  std::map<std::string, std::string> args;
-  std::string where;  // "file:line"
-};
+using BlindStep = ActionLine;  // action_lines.hpp
 
 std::vector<BlindStep> parse_blind_script(const std::string& text, const std::string& file);
 std::vector<BlindStep> load_blind_script(const std::string& path);

@@ -25,17 +25,12 @@
 #include <string>
 #include <vector>
 
+#include "console/app/action_lines.hpp"
 #include "console/app/app_state.hpp"
 
 namespace s2d::console {
 
-struct ScriptStep {
-  double at_s = 0;     // seconds since the script started
-  std::string verb;
-  std::string word;    // the positional argument (layout name, file)
-  std::map<std::string, std::string> args;
-  std::string where;   // "file:line" for errors while running
-};
+using ScriptStep = ActionLine;  // action_lines.hpp
 
 // Throws ConfigError "file:line: field: reason".
 std::vector<ScriptStep> parse_script(const std::string& text, const std::string& file);
